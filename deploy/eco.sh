@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# One entry point for setting up, building, running and testing the project on Debian bookworm.
+#   deploy/eco.sh install   Debian packages the project needs (apt-get; as root or with sudo)
+#   deploy/eco.sh build     configure and build with CMake preset $ECO_PRESET (default release)
+#   deploy/eco.sh run       install + build, then the main job: generate the default suite and
+#                           evaluate the IDM baseline on it, printing the table
+#   deploy/eco.sh test      install + build, then every test (ctest)
+#   deploy/eco.sh bench     install + build, then the benchmarks (full suite: slow)
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+preset="${ECO_PRESET:-release}"
+build="$root/build/$preset"
+jobs="${ECO_JOBS:-$(nproc)}"
+
+packages=(
+  build-essential cmake ninja-build pkg-config clang-format
+  sumo sumo-tools
+  libfastrtps-dev fastddsgen fastdds-tools
+  libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
+
+install() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ "${#missing[@]}" -gt 0 ]; then
+    echo "installing: ${missing[*]}"
+    as_root apt-get update -qq
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+}
+
+build() {
+  cmake --preset "$preset" -S "$root" >/dev/null
+  cmake --build "$build" -j "$jobs"
+}
+
+run() {
+  local out="${ECO_OUT:-$root/out}"
+  "$build/services/scenarios/eco-scenarios" generate --suite "$root/configs/scenarios/smoke.yaml" \
+    --out "$out/scenarios/smoke" --jobs "$jobs"
+  "$build/services/eval/eco-eval" --catalog "$out/scenarios/smoke/catalog.csv" --method idm \
+    --jobs "$jobs" --out "$out/results/smoke-idm.csv"
+}
+
+test_all() {
+  (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 900)
+}
+
+bench() {
+  "$root/tests/bench/eval_baseline_bench.sh" "$build" "${ECO_BENCH_SUITE:-$root/configs/scenarios/paper.yaml}"
+}
+
+case "${1:-}" in
+  install) install ;;
+  build) build ;;
+  run) install; build; run ;;
+  test) install; build; test_all ;;
+  bench) install; build; bench ;;
+  *) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+esac

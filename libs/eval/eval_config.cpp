@@ -1,0 +1,28 @@
+#include "eval/eval_config.hpp"
+
+#include "config/yaml_section.hpp"
+
+namespace eco::eval {
+
+EvalConfig load_eval_config(const std::filesystem::path& file) {
+  const config::Section root = config::load_file(file);
+  EvalConfig c;
+  c.source = file;
+  const config::Section episode = root.section("episode");
+  c.timing.step_s = episode.number_or("step_s", {0.05, 2.0}, c.timing.step_s);
+  c.timing.warmup_s = episode.number_or("warmup_s", {0.0, 3600.0}, c.timing.warmup_s);
+  c.timing.horizon_s = episode.number_or("horizon_s", {1.0, 86400.0}, c.timing.horizon_s);
+  episode.reject_unknown_keys();
+  const config::Section emissions = root.section("emissions");
+  const std::filesystem::path fleet = emissions.text("fleet");
+  c.fleet_config =
+      fleet.is_absolute() ? fleet : std::filesystem::absolute(file).parent_path() / fleet;
+  if (!std::filesystem::exists(c.fleet_config)) {
+    throw emissions.error("fleet", "file " + c.fleet_config.string() + " does not exist");
+  }
+  emissions.reject_unknown_keys();
+  root.reject_unknown_keys();
+  return c;
+}
+
+}  // namespace eco::eval

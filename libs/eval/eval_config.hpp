@@ -1,0 +1,17 @@
+#pragma once
+// configs/eval/*.yaml: the episode timing and the emission fleet mapping of an evaluation.
+#include <filesystem>
+
+#include "sumo/episode.hpp"
+
+namespace eco::eval {
+
+struct EvalConfig {
+  sumo::EpisodeTiming timing;
+  std::filesystem::path fleet_config;  // absolute
+  std::filesystem::path source;
+};
+
+EvalConfig load_eval_config(const std::filesystem::path& file);
+
+}  // namespace eco::eval

@@ -1,0 +1,81 @@
+#include "eval/scenario_evaluator.hpp"
+
+#include <unistd.h>
+
+#include <stdexcept>
+
+#include "common/files.hpp"
+#include "scenario/intersection.hpp"
+#include "scenario/routes.hpp"
+
+namespace eco::eval {
+
+const std::vector<std::string>& available_methods() {
+  static const std::vector<std::string> methods = {"idm"};
+  return methods;
+}
+
+void check_method(const std::string& method) {
+  for (const auto& m : available_methods()) {
+    if (m == method) return;
+  }
+  std::string known;
+  for (const auto& m : available_methods()) known += (known.empty() ? "" : ", ") + m;
+  throw std::invalid_argument("method '" + method + "' is not available; available: " + known);
+}
+
+ScenarioEvaluator::ScenarioEvaluator(const EvalConfig& config,
+                                     const std::filesystem::path& catalog_file, std::string method)
+    : config_(config),
+      catalog_dir_(std::filesystem::absolute(catalog_file).parent_path()),
+      method_(std::move(method)),
+      emissions_(emissions::FleetEmissions::from_config(config.fleet_config)) {
+  check_method(method_);
+}
+
+ScenarioEvaluator::~ScenarioEvaluator() {
+  if (!scratch_dir_.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove_all(scratch_dir_, ignored);
+  }
+}
+
+std::filesystem::path ScenarioEvaluator::route_file_for(const scenario::ScenarioEntry& entry,
+                                                        int seed) {
+  if (seed == 0) return entry.route_file;
+  if (!suite_) suite_ = scenario::load_suite(catalog_dir_ / "suite.yaml");
+  if (scratch_dir_.empty()) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "eco-eval-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) {
+      throw std::runtime_error("cannot create a temporary folder for per-seed routes");
+    }
+    scratch_dir_ = pattern;
+  }
+  const auto intersection = scenario::design_intersection(entry.context, *suite_);
+  const auto file = scratch_dir_ / (entry.scenario_id + "-s" + std::to_string(seed) + ".rou.xml");
+  write_file_atomically(
+      file, scenario::routes_xml(entry.context, intersection, *suite_, entry.penetration, seed));
+  return file;
+}
+
+EvalRow ScenarioEvaluator::evaluate(const scenario::ScenarioEntry& entry, int seed) {
+  const auto& t = config_.timing;
+  if (t.warmup_s + t.horizon_s > entry.demand_duration_s + 1e-9) {
+    throw std::runtime_error(entry.scenario_id + ": warm-up + horizon (" +
+                             std::to_string(t.warmup_s + t.horizon_s) +
+                             " s) exceed the demand the suite generated (" +
+                             std::to_string(entry.demand_duration_s) + " s)");
+  }
+  sumo::EpisodeSpec spec;
+  spec.net_file = entry.net_file;
+  spec.route_file = route_file_for(entry, seed);
+  spec.approach_edge = entry.approach_edge;
+  spec.seed = seed;
+  spec.timing = t;
+  sumo::EpisodeRunner runner(simulation_, emissions_);
+  EvalRow row{entry, method_, seed, runner.run(spec, nullptr)};
+  if (seed != 0) std::filesystem::remove(spec.route_file);
+  return row;
+}
+
+}  // namespace eco::eval

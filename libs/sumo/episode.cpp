@@ -1,0 +1,125 @@
+#include "sumo/episode.hpp"
+
+#include <libsumo/libsumo.h>
+
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "scenario/generator.hpp"
+
+namespace eco::sumo {
+namespace {
+
+// An approach vehicle while it is in the network.
+struct Tracked {
+  std::string id;
+  std::size_t emission_group;  // index into the per-vehicle-type batches
+  bool counted;                // departed after the warm-up: its trip may count
+  bool crossed = false;        // passed the stop line
+  double speed_m_s = 0.0;      // at the latest step
+};
+
+}  // namespace
+
+std::vector<std::string> episode_options(const EpisodeSpec& spec) {
+  // SUMO may run a little past the measured end; the runner stops stepping by itself.
+  const double end = spec.timing.warmup_s + spec.timing.horizon_s + 10.0;
+  std::vector<std::string> options = {"--net-file",
+                                      spec.net_file.string(),
+                                      "--route-files",
+                                      spec.route_file.string(),
+                                      "--seed",
+                                      std::to_string(spec.seed),
+                                      "--begin",
+                                      "0",
+                                      "--end",
+                                      std::to_string(end),
+                                      "--no-step-log",
+                                      "true",
+                                      "--no-warnings",
+                                      "true",
+                                      "--duration-log.disable",
+                                      "true"};
+  const auto fixed = scenario::episode_sumo_options(spec.timing.step_s);
+  options.insert(options.end(), fixed.begin(), fixed.end());
+  return options;
+}
+
+EpisodeRunner::EpisodeRunner(Simulation& simulation, emissions::FleetEmissions& emissions)
+    : simulation_(simulation), emissions_(emissions) {}
+
+EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controller) {
+  using libsumo::Simulation;
+  using libsumo::Vehicle;
+  const auto start = std::chrono::steady_clock::now();
+  simulation_.load(episode_options(spec));
+
+  const EpisodeTiming& timing = spec.timing;
+  const double end = timing.warmup_s + timing.horizon_s;
+  const double dt = timing.step_s;
+  metrics::TripRecorder recorder(timing.warmup_s, end);
+  std::vector<Tracked> active;
+  std::unordered_map<std::string, std::size_t> slot;  // id → index in `active`
+  emissions::FleetEmissions::Batch batch = emissions_.make_batch();
+  EpisodeResult result;
+
+  // After step() SUMO's clock has advanced by dt while the states it reports, including the
+  // vehicles inserted in that step at their insertion position, belong to the step's start time
+  // (what SUMO's own outputs label them with). All bookkeeping uses that state time.
+  for (long k = 0; (static_cast<double>(k) + 0.5) * dt < end; ++k) {
+    const double upcoming = static_cast<double>(k) * dt;
+    if (controller != nullptr && upcoming + 0.5 * dt >= timing.warmup_s) {
+      controller->before_step(upcoming);
+    }
+    Simulation::step();
+    const double now = Simulation::getTime() - dt;
+    ++result.steps;
+    result.vehicle_updates += Vehicle::getIDCount();
+    result.collisions += Simulation::getCollidingVehiclesNumber();
+
+    for (const auto& id : Simulation::getDepartedIDList()) {
+      if (Vehicle::getRoadID(id) != spec.approach_edge) continue;
+      slot[id] = active.size();
+      active.push_back(
+          {id, emissions_.group_of(Vehicle::getTypeID(id)), now + 0.5 * dt >= timing.warmup_s});
+      recorder.depart(id, now);
+    }
+    for (const auto& id : Simulation::getArrivedIDList()) {
+      const auto it = slot.find(id);
+      if (it == slot.end()) continue;
+      const std::size_t i = it->second;
+      if (!active[i].crossed) recorder.cross_stop_line(id, now);
+      recorder.arrive(id, now);
+      slot.erase(it);
+      if (i + 1 != active.size()) {
+        active[i] = std::move(active.back());
+        slot[active[i].id] = i;
+      }
+      active.pop_back();
+    }
+
+    batch.clear();
+    for (std::size_t i = 0; i < active.size(); ++i) {
+      Tracked& v = active[i];
+      if (!v.crossed && Vehicle::getRoadID(v.id) != spec.approach_edge) {
+        v.crossed = true;
+        recorder.cross_stop_line(v.id, now);
+      }
+      if (v.counted) {
+        v.speed_m_s = Vehicle::getSpeed(v.id);
+        batch.add(v.emission_group, i, v.speed_m_s, Vehicle::getAcceleration(v.id), 0.0);
+      }
+    }
+    batch.evaluate();
+    for (const auto& e : batch.results()) {
+      const Tracked& v = active[e.vehicle];
+      recorder.sample(v.id, dt, {v.speed_m_s, e.co2_g_per_s, Vehicle::getCO2Emission(v.id)});
+    }
+  }
+  result.metrics = recorder.summary();
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace eco::sumo

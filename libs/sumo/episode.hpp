@@ -1,0 +1,56 @@
+#pragma once
+// One episode of a scenario: warm-up without control or metrics, then the measured horizon with
+// the AV controller (if any) acting before each step and every approach vehicle's trip recorded.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "emissions/fleet_emissions.hpp"
+#include "metrics/trip_recorder.hpp"
+#include "sumo/simulation.hpp"
+
+namespace eco::sumo {
+
+struct EpisodeTiming {
+  double step_s = 0.5;
+  double warmup_s = 25.0;
+  double horizon_s = 1000.0;  // measured time after the warm-up
+};
+
+struct EpisodeSpec {
+  std::filesystem::path net_file;
+  std::filesystem::path route_file;
+  std::string approach_edge;  // trips and throughput are measured for vehicles departing here
+  int seed = 0;               // SUMO's own random seed for this episode
+  EpisodeTiming timing;
+};
+
+// Acts on the AVs before each measured step; the IDM baseline has none and leaves them to SUMO.
+class AvController {
+ public:
+  virtual ~AvController() = default;
+  virtual void before_step(double time_s) = 0;
+};
+
+struct EpisodeResult {
+  metrics::ScenarioMetrics metrics;
+  long steps = 0;
+  long vehicle_updates = 0;  // vehicles in the network summed over steps, all legs
+  long collisions = 0;       // vehicles involved in collisions, as SUMO counts them
+  double wall_s = 0.0;
+};
+
+class EpisodeRunner {
+ public:
+  EpisodeRunner(Simulation& simulation, emissions::FleetEmissions& emissions);
+  EpisodeResult run(const EpisodeSpec& spec, AvController* controller = nullptr);
+
+ private:
+  Simulation& simulation_;
+  emissions::FleetEmissions& emissions_;
+};
+
+// The SUMO options of an episode (files, seed, timing and the fixed processing options).
+std::vector<std::string> episode_options(const EpisodeSpec& spec);
+
+}  // namespace eco::sumo

@@ -1,0 +1,3 @@
+add_subdirectory(scenarios)
+add_subdirectory(emissions)
+add_subdirectory(eval)

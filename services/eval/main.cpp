@@ -1,0 +1,165 @@
+// eco-eval: evaluates a method on the scenarios of a catalog, in parallel worker processes.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "common/csv.hpp"
+#include "common/files.hpp"
+#include "common/process.hpp"
+#include "common/progress.hpp"
+#include "eval/eval_config.hpp"
+#include "eval/filter.hpp"
+#include "eval/scenario_evaluator.hpp"
+#include "eval/summary.hpp"
+#include "eval/worker_pool.hpp"
+#include "scenario/catalog.hpp"
+
+namespace {
+
+struct Options {
+  std::string catalog;
+  std::string method = "idm";
+  std::string filter;
+  std::string config = ECO_DEFAULT_EVAL_CONFIG;
+  std::string out;
+  int jobs = 1;
+  int seeds = 1;
+  bool quiet = false;
+  bool worker = false;
+};
+
+std::vector<eco::scenario::ScenarioEntry> select(const Options& o,
+                                                 std::vector<eco::scenario::ScenarioEntry> all) {
+  if (o.filter.empty()) return all;
+  const eco::eval::ScenarioFilter filter(o.filter, eco::scenario::catalog_columns());
+  const auto base = std::filesystem::absolute(o.catalog).parent_path();
+  std::vector<eco::scenario::ScenarioEntry> out;
+  for (auto& e : all) {
+    if (filter.matches(eco::scenario::catalog_row(e, base))) out.push_back(std::move(e));
+  }
+  return out;
+}
+
+// Worker mode: evaluates the tasks its parent sends on stdin.
+int run_worker(const Options& o, const std::vector<eco::scenario::ScenarioEntry>& scenarios) {
+  const auto config = eco::eval::load_eval_config(o.config);
+  eco::eval::ScenarioEvaluator evaluator(config, o.catalog, o.method);
+  return eco::eval::serve_worker([&](const eco::eval::Task& task) {
+    if (task.scenario >= scenarios.size()) throw std::out_of_range("no such scenario index");
+    return eco::csv::join_row(
+        eco::eval::result_fields(evaluator.evaluate(scenarios[task.scenario], task.seed)));
+  });
+}
+
+eco::eval::EvalRow row_from_fields(const eco::scenario::ScenarioEntry& entry, const Options& o,
+                                   int seed, const std::string& payload) {
+  const auto table = eco::csv::parse(
+      eco::csv::join_row(eco::eval::result_columns()) + "\n" + payload + "\n", "worker answer");
+  eco::eval::EvalRow row{entry, o.method, seed, {}};
+  auto& m = row.episode.metrics;
+  m.co2_g_per_veh = std::stod(table.cell(0, "co2_g_per_veh"));
+  m.sumo_co2_g_per_veh = std::stod(table.cell(0, "sumo_co2_g_per_veh"));
+  m.mean_speed_m_s = std::stod(table.cell(0, "mean_speed_m_s"));
+  m.travel_time_s = std::stod(table.cell(0, "travel_time_s"));
+  m.stopped_time_s = std::stod(table.cell(0, "stopped_time_s"));
+  m.stops_per_veh = std::stod(table.cell(0, "stops_per_veh"));
+  m.throughput_veh = std::stol(table.cell(0, "throughput_veh"));
+  m.throughput_veh_h = std::stod(table.cell(0, "throughput_veh_h"));
+  m.vehicles_counted = std::stol(table.cell(0, "vehicles_counted"));
+  row.episode.collisions = std::stol(table.cell(0, "collisions"));
+  row.episode.steps = std::stol(table.cell(0, "steps"));
+  row.episode.vehicle_updates = std::stol(table.cell(0, "vehicle_updates"));
+  row.episode.wall_s = std::stod(table.cell(0, "wall_s"));
+  return row;
+}
+
+int run_parent(const Options& o, const std::vector<eco::scenario::ScenarioEntry>& scenarios) {
+  eco::eval::load_eval_config(o.config);  // refuse a bad config before starting workers
+  std::vector<eco::eval::Task> tasks;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    for (int s = 0; s < o.seeds; ++s) tasks.push_back({i, s});
+  }
+  std::vector<std::string> worker = {eco::self_executable().string(),
+                                     "--worker",
+                                     "--catalog",
+                                     o.catalog,
+                                     "--method",
+                                     o.method,
+                                     "--config",
+                                     o.config};
+  if (!o.filter.empty()) worker.insert(worker.end(), {"--filter", o.filter});
+
+  const auto start = std::chrono::steady_clock::now();
+  std::map<std::pair<std::size_t, int>, std::string> payloads;
+  std::vector<std::string> failures;
+  eco::Progress progress(tasks.size(), "episodes", !o.quiet);
+  eco::eval::WorkerPool pool(worker, o.jobs);
+  pool.run(tasks, [&](const eco::eval::TaskOutcome& outcome) {
+    if (outcome.ok) {
+      payloads[{outcome.task.scenario, outcome.task.seed}] = outcome.payload;
+    } else {
+      failures.push_back(scenarios[outcome.task.scenario].scenario_id + " seed " +
+                         std::to_string(outcome.task.seed) + ": " + outcome.payload);
+    }
+    progress.advance();
+  });
+  progress.finish();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // Rows in catalog order then seed, whatever order the workers finished in.
+  std::string csv = eco::csv::join_row(eco::eval::result_columns()) + "\n";
+  std::vector<eco::eval::EvalRow> rows;
+  long updates = 0;
+  for (const auto& [key, payload] : payloads) {
+    csv += payload + "\n";
+    rows.push_back(row_from_fields(scenarios[key.first], o, key.second, payload));
+    updates += rows.back().episode.vehicle_updates;
+  }
+  eco::write_file_atomically(o.out, csv);
+
+  std::cout << eco::eval::summary_table(rows);
+  std::printf("%zu episodes in %.1f s wall with %d workers: %.0f vehicle-updates/s\n", rows.size(),
+              wall, o.jobs, updates / wall);
+  std::printf("results: %s\n", o.out.c_str());
+  for (const auto& f : failures) std::cerr << "eco-eval: failed: " << f << "\n";
+  return failures.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Evaluate a method on the scenarios of a catalog"};
+  Options o;
+  app.add_option("--catalog", o.catalog, "catalog.csv written by eco-scenarios")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--method", o.method, "Method: idm")->capture_default_str();
+  app.add_option("--filter", o.filter,
+                 "Conditions on catalog columns, e.g. split=test,penetration=0.2");
+  app.add_option("--config", o.config, "Evaluation config (YAML)")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  app.add_option("--jobs", o.jobs, "Worker processes")->check(CLI::Range(1, 256));
+  app.add_option("--seeds", o.seeds, "Episodes per scenario, seeds 0..K-1")
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--out", o.out, "Results CSV, one row per scenario and seed");
+  app.add_flag("--quiet", o.quiet, "No progress bar");
+  app.add_flag("--worker", o.worker, "Internal: serve tasks from a parent eco-eval")->group("");
+  CLI11_PARSE(app, argc, argv);
+  if (!o.worker && o.out.empty()) {
+    std::cerr << "eco-eval: error: --out is required\n";
+    return 2;
+  }
+  try {
+    eco::eval::check_method(o.method);
+    auto scenarios = select(o, eco::scenario::read_catalog(o.catalog));
+    if (scenarios.empty()) throw std::runtime_error("no scenario of the catalog matches --filter");
+    return o.worker ? run_worker(o, scenarios) : run_parent(o, scenarios);
+  } catch (const std::exception& e) {
+    std::cerr << "eco-eval: error: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,5 @@
+add_subdirectory(unit)
+add_subdirectory(integration)
+if(ECO_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,5 @@
+# Micro-benchmarks; run by hand (not registered with ctest), e.g. build/<preset>/tests/bench/emissions_bench.
+find_package(benchmark REQUIRED)
+
+add_executable(emissions_bench emissions_bench.cpp)
+target_link_libraries(emissions_bench PRIVATE eco_emissions benchmark::benchmark)

@@ -1,0 +1,15 @@
+# One executable per library; ctest sees each GoogleTest case with the label `unit`.
+function(eco_unit_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ECO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                             ECO_NEURALMOVES_DIR="${ECO_NEURALMOVES_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endfunction()
+
+eco_unit_test(common_test SOURCES common_test.cpp LIBS eco_common)
+eco_unit_test(config_test SOURCES config_test.cpp LIBS eco_config)
+eco_unit_test(emissions_test SOURCES emissions_test.cpp LIBS eco_emissions)
+eco_unit_test(scenario_test SOURCES scenario_test.cpp LIBS eco_scenario)
+eco_unit_test(metrics_test SOURCES metrics_test.cpp LIBS eco_metrics)
