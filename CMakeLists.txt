@@ -35,6 +35,7 @@ add_library(sumo::libsumo UNKNOWN IMPORTED)
 set_target_properties(sumo::libsumo PROPERTIES IMPORTED_LOCATION "${SUMOCPP_LIBRARY}"
                                                INTERFACE_INCLUDE_DIRECTORIES "${SUMO_INCLUDE_DIR}")
 
+add_subdirectory(idl)
 add_subdirectory(libs)
 add_subdirectory(services)
 

@@ -30,8 +30,8 @@ std::size_t FleetEmissions::group_of(std::string_view vehicle_type) const {
 FleetEmissions::Batch FleetEmissions::make_batch() const {
   Batch batch;
   for (const auto& c : classes_) {
-    batch.groups_.push_back({BatchEvaluator(model_->submodel(c), config_.ambient), {}, {}, {}, {},
-                             {}});
+    batch.groups_.push_back(
+        {BatchEvaluator(model_->submodel(c), config_.ambient), {}, {}, {}, {}, {}});
   }
   return batch;
 }

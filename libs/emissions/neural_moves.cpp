@@ -1,12 +1,11 @@
 #include "emissions/neural_moves.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -105,18 +104,17 @@ class ModelFileReader {
   Submodel submodel(const Json& model, const VehicleClass& c, std::size_t index) const {
     const std::string where =
         file_ + ": models[" + std::to_string(index) + "] (" + describe(c) + "): ";
-    const double idling = finite_number(field(model, "idling_g_per_s", where), "idling_g_per_s",
-                                        where);
+    const double idling =
+        finite_number(field(model, "idling_g_per_s", where), "idling_g_per_s", where);
     if (idling < 0.0) {
       throw EmissionModelError(where + "idling_g_per_s = " + csv::format_number(idling) +
                                " is negative");
     }
     const Json& layers = field(model, "layers", where);
     if (!layers.is_array() || layers.size() != 3) {
-      throw EmissionModelError(where + "'layers' must be an array of 3 layers (" + kShape +
-                               "), got " +
-                               (layers.is_array() ? std::to_string(layers.size()) + " layers"
-                                                  : kind_of(layers)));
+      throw EmissionModelError(
+          where + "'layers' must be an array of 3 layers (" + kShape + "), got " +
+          (layers.is_array() ? std::to_string(layers.size()) + " layers" : kind_of(layers)));
     }
     Network<double> network;
     read_layer(layers[0], 0, network.w1, network.b1, where);
@@ -188,8 +186,8 @@ class ModelFileReader {
     const auto outputs = static_cast<std::size_t>(weight.rows());
     const auto inputs = static_cast<std::size_t>(weight.cols());
     if (!rows.is_array() || rows.size() != outputs) {
-      throw EmissionModelError(where + name + ".weight has " + count(rows, "rows") +
-                               ", expected " + std::to_string(outputs) + " (" + kShape + ")");
+      throw EmissionModelError(where + name + ".weight has " + count(rows, "rows") + ", expected " +
+                               std::to_string(outputs) + " (" + kShape + ")");
     }
     for (std::size_t r = 0; r < outputs; ++r) {
       const std::string row_name = name + ".weight[" + std::to_string(r) + "]";

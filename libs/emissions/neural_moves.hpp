@@ -22,8 +22,7 @@ class NeuralMoves {
   // Loads only the submodels of `classes`, for a fast start: the other submodels are located
   // without converting their weights, so only their identity (model year, source type, fuel) is
   // read and checked for duplicates. Throws when a wanted class is not in the file.
-  static NeuralMoves load(const std::filesystem::path& file,
-                          std::span<const VehicleClass> classes);
+  static NeuralMoves load(const std::filesystem::path& file, std::span<const VehicleClass> classes);
 
   // The submodel of a loaded class; throws EmissionModelError naming the file and the class.
   const Submodel& submodel(const VehicleClass& vehicle_class) const;

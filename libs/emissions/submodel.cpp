@@ -25,8 +25,8 @@ double Submodel::raw_output_g_per_s(const Ambient& ambient, double speed_m_per_s
   return y(0);
 }
 
-double Submodel::rate_g_per_s(const Ambient& ambient, double speed_m_per_s,
-                              double accel_m_per_s2, double grade_pct) const {
+double Submodel::rate_g_per_s(const Ambient& ambient, double speed_m_per_s, double accel_m_per_s2,
+                              double grade_pct) const {
   const double raw = raw_output_g_per_s(ambient, clamp_speed(speed_m_per_s),
                                         clamp_accel(accel_m_per_s2), clamp_grade(grade_pct));
   return std::max(raw, idling_g_per_s_);

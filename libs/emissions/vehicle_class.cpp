@@ -33,9 +33,9 @@ std::string names_of(const Table& table) {
 // The checks shared by both ways of naming a class.
 void check_available(const VehicleClass& c, const std::string& what) {
   if (c.model_year < kFirstModelYear || c.model_year > kLastModelYear) {
-    throw VehicleClassError(what + ": model year " + std::to_string(c.model_year) +
-                            " is outside " + std::to_string(kFirstModelYear) + "-" +
-                            std::to_string(kLastModelYear) + ", the years NeuralMOVES covers");
+    throw VehicleClassError(what + ": model year " + std::to_string(c.model_year) + " is outside " +
+                            std::to_string(kFirstModelYear) + "-" + std::to_string(kLastModelYear) +
+                            ", the years NeuralMOVES covers");
   }
   if (c.source_type == SourceType::motorcycle && c.fuel_type == FuelType::diesel) {
     throw VehicleClassError(what + ": NeuralMOVES has no diesel motorcycle model");

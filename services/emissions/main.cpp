@@ -7,7 +7,6 @@
 // stdout (or --output) is a pure CSV table, one row per input row; the total goes to stderr as
 // the last line, "total_co2_g=...", so the table can be piped straight into other tools.
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <iostream>
 #include <optional>
@@ -49,9 +48,9 @@ int fail(const std::string& message) {
 
 std::string cycle_table(const em::DrivingCycle& cycle, const em::CycleEmissions& emissions) {
   using eco::csv::format_number;
-  std::string out = eco::csv::join_row(
-                        {"t", "speed_m_s", "accel_m_s2", "grade_pct", "co2_g_per_s", "co2_g"}) +
-                    "\n";
+  std::string out =
+      eco::csv::join_row({"t", "speed_m_s", "accel_m_s2", "grade_pct", "co2_g_per_s", "co2_g"}) +
+      "\n";
   for (std::size_t i = 0; i < cycle.samples.size(); ++i) {
     const em::CycleSample& s = cycle.samples[i];
     const em::StepEmission& e = emissions.steps[i];
@@ -96,8 +95,7 @@ int run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"CO2 of one vehicle over a driving cycle (NeuralMOVES surrogate)",
-               "eco-emissions"};
+  CLI::App app{"CO2 of one vehicle over a driving cycle (NeuralMOVES surrogate)", "eco-emissions"};
   Options options;
   app.add_option("--vehicle", options.vehicle,
                  "vehicle class source_type:fuel:model_year, e.g. passenger_car:gasoline:2015")

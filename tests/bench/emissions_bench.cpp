@@ -35,7 +35,8 @@ struct Vehicles {
   std::vector<float> speed, accel, grade, rate;
 };
 
-// Counters: ns_per_vehicle is the time of one call divided by the batch size.
+// time_per_vehicle: the time of one call divided by the batch size, in seconds with an SI
+// prefix (e.g. 430n = 430 ns).
 void BM_BatchRates(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   em::BatchEvaluator evaluator(car_model().submodel(kCar2015), {20.0, 50.0}, n);
@@ -46,9 +47,9 @@ void BM_BatchRates(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
-  state.counters["ns_per_vehicle"] = benchmark::Counter(
-      static_cast<double>(n) * 1e-9,
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["time_per_vehicle"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_BatchRates)->Arg(1)->Arg(10)->Arg(100)->Arg(1000);
 
@@ -57,8 +58,8 @@ void BM_ExactRate(benchmark::State& state) {
   Vehicles vehicles(256);
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(car.rate_g_per_s({20.0, 50.0}, vehicles.speed[i],
-                                              vehicles.accel[i], vehicles.grade[i]));
+    benchmark::DoNotOptimize(
+        car.rate_g_per_s({20.0, 50.0}, vehicles.speed[i], vehicles.accel[i], vehicles.grade[i]));
     i = (i + 1) % vehicles.speed.size();
   }
   state.SetItemsProcessed(state.iterations());

@@ -83,8 +83,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("eco_emissions_test_" + std::to_string(::getpid()) +
-                                         "_" + info->test_suite_name() + "_" + info->name());
+    path_ = fs::temp_directory_path() / ("eco_emissions_test_" + std::to_string(::getpid()) + "_" +
+                                         info->test_suite_name() + "_" + info->name());
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -137,10 +137,10 @@ TEST(NeuralMovesReference, ExactPathMatchesAllReferenceVectors) {
   double worst_floored = 0.0;
   int beyond_relative_bound = 0;
   for (std::size_t row = 0; row < table.size(); ++row) {
-    const VehicleClass c = vehicle_class_from_ids(
-        static_cast<int>(table.number(row, "source_type_id")),
-        static_cast<int>(table.number(row, "fuel_type_id")),
-        static_cast<int>(table.number(row, "model_year")));
+    const VehicleClass c =
+        vehicle_class_from_ids(static_cast<int>(table.number(row, "source_type_id")),
+                               static_cast<int>(table.number(row, "fuel_type_id")),
+                               static_cast<int>(table.number(row, "model_year")));
     const Submodel& model = full_model().submodel(c);
     const Ambient ambient{table.number(row, "temperature_C"),
                           table.number(row, "relative_humidity_pct")};
@@ -175,13 +175,13 @@ TEST(NeuralMovesReference, FloatBatchMatchesReferenceVectors) {
   const csv::Table table = csv::read_file(kDataDir / "reference_vectors.csv");
   double worst = 0.0;
   for (std::size_t row = 0; row < table.size(); ++row) {
-    const VehicleClass c = vehicle_class_from_ids(
-        static_cast<int>(table.number(row, "source_type_id")),
-        static_cast<int>(table.number(row, "fuel_type_id")),
-        static_cast<int>(table.number(row, "model_year")));
-    BatchEvaluator evaluator(full_model().submodel(c),
-                             {table.number(row, "temperature_C"),
-                              table.number(row, "relative_humidity_pct")});
+    const VehicleClass c =
+        vehicle_class_from_ids(static_cast<int>(table.number(row, "source_type_id")),
+                               static_cast<int>(table.number(row, "fuel_type_id")),
+                               static_cast<int>(table.number(row, "model_year")));
+    BatchEvaluator evaluator(
+        full_model().submodel(c),
+        {table.number(row, "temperature_C"), table.number(row, "relative_humidity_pct")});
     const float rate = batch_rate(evaluator, static_cast<float>(table.number(row, "speed_m_per_s")),
                                   static_cast<float>(table.number(row, "accel_m_per_s2")),
                                   static_cast<float>(table.number(row, "grade_pct")));
@@ -189,8 +189,8 @@ TEST(NeuralMovesReference, FloatBatchMatchesReferenceVectors) {
     EXPECT_LE(error, kFloatTolerance) << "row " << row + 2 << " " << to_string(c);
     worst = std::max(worst, error);
   }
-  std::cout << "[ measured ] float batch path vs floored reference, max relative error: "
-            << worst << "\n";
+  std::cout << "[ measured ] float batch path vs floored reference, max relative error: " << worst
+            << "\n";
 }
 
 // Batches of many vehicles, at the sizes the simulator uses, against the exact path one by one.
@@ -232,7 +232,9 @@ TEST(NeuralMovesReference, SelectiveLoadGivesTheSameSubmodel) {
   EXPECT_EQ(a.raw_output_g_per_s({20, 50}, 13.0, 0.4, 1.0),
             b.raw_output_g_per_s({20, 50}, 13.0, 0.4, 1.0));
   expect_error<EmissionModelError>(
-      [&] { (void)one.submodel({SourceType::transit_bus, FuelType::diesel, 2010}); },
+      [&] {
+        (void)one.submodel({SourceType::transit_bus, FuelType::diesel, 2010});
+      },
       {"transit_bus:diesel:2010", "not loaded"});
 }
 
@@ -331,12 +333,12 @@ Json tiny_model(int year = 2015, int source_type = 21, int fuel_type = 1) {
 }
 
 Json tiny_file(std::vector<Json> models = {tiny_model()}) {
-  return {{"name", "test"},
-          {"inputs",
-           {"temperature_C", "relative_humidity_pct", "speed_m_per_s", "accel_m_per_s2",
-            "grade_pct"}},
-          {"layer_weight_layout", "weight[out][in], y = W x + b"},
-          {"models", models}};
+  return {
+      {"name", "test"},
+      {"inputs",
+       {"temperature_C", "relative_humidity_pct", "speed_m_per_s", "accel_m_per_s2", "grade_pct"}},
+      {"layer_weight_layout", "weight[out][in], y = W x + b"},
+      {"models", models}};
 }
 
 class LoaderGuards : public ::testing::Test {
@@ -365,17 +367,20 @@ TEST_F(LoaderGuards, TruncatedJson) {
   const fs::path file = write(text.substr(0, text.size() / 2));
   expect_error<EmissionModelError>([&] { NeuralMoves::load(file); },
                                    {file.string(), "not valid JSON"});
-  expect_error<EmissionModelError>([&] { NeuralMoves::load(file, {&kCar2015, 1}); },
-                                   {"not valid JSON"});
+  expect_error<EmissionModelError>(
+      [&] {
+        NeuralMoves::load(file, {&kCar2015, 1});
+      },
+      {"not valid JSON"});
 }
 
 TEST_F(LoaderGuards, SyntaxErrorInsideASubmodelReportsTheWholeFilePosition) {
   std::string text = tiny_file().dump();
   text.insert(text.find("\"idling_g_per_s\""), "]");
   const fs::path file = write(text);
-  expect_error<EmissionModelError>([&] { NeuralMoves::load(file); },
-                                   {"not valid JSON", "column " + std::to_string(
-                                                                      text.find("]\"idling") + 1)});
+  expect_error<EmissionModelError>(
+      [&] { NeuralMoves::load(file); },
+      {"not valid JSON", "column " + std::to_string(text.find("]\"idling") + 1)});
 }
 
 TEST_F(LoaderGuards, WrongLayerShapes) {
@@ -413,7 +418,8 @@ TEST_F(LoaderGuards, NonFiniteNumbers) {
   nan_string["models"][0]["layers"][1]["weight"][2][7] = "NaN";
   expect_error<EmissionModelError>(
       [&] { NeuralMoves::load(write(nan_string)); },
-      {"model year 2015", "layers[1].weight[2][7] is the string \"NaN\", expected a finite number"});
+      {"model year 2015",
+       "layers[1].weight[2][7] is the string \"NaN\", expected a finite number"});
 
   // Beyond double: nlohmann refuses it while parsing.
   std::string text = tiny_file().dump();
@@ -440,8 +446,11 @@ TEST_F(LoaderGuards, MissingFields) {
     file["models"][0].erase(name);
     expect_error<EmissionModelError>([&] { NeuralMoves::load(write(file)); },
                                      {"models[0]", std::string("missing field '") + name + "'"});
-    expect_error<EmissionModelError>([&] { NeuralMoves::load(write(file), {&kCar2015, 1}); },
-                                     {std::string("missing field '") + name + "'"});
+    expect_error<EmissionModelError>(
+        [&] {
+          NeuralMoves::load(write(file), {&kCar2015, 1});
+        },
+        {std::string("missing field '") + name + "'"});
   }
   Json no_bias = tiny_file();
   no_bias["models"][0]["layers"][0].erase("bias");
@@ -459,9 +468,8 @@ TEST_F(LoaderGuards, WrongIdentityOrHeader) {
   expect_error<EmissionModelError>([&] { NeuralMoves::load(write(name_mismatch)); },
                                    {"'source_type' is \"transit_bus\"", "passenger_car"});
 
-  expect_error<EmissionModelError>(
-      [&] { NeuralMoves::load(write(tiny_file({tiny_model(2031)}))); },
-      {"models[0]", "model year 2031 is outside 2009-2019"});
+  expect_error<EmissionModelError>([&] { NeuralMoves::load(write(tiny_file({tiny_model(2031)}))); },
+                                   {"models[0]", "model year 2031 is outside 2009-2019"});
 
   Json fractional_year = tiny_file();
   fractional_year["models"][0]["model_year"] = 2015.5;
@@ -490,8 +498,11 @@ TEST_F(LoaderGuards, DuplicateSubmodels) {
                                    {"models[2] (model year 2015", "duplicate of models[0]"});
   // Also when the duplicate is a class nobody asked for.
   const VehicleClass car2016{SourceType::passenger_car, FuelType::gasoline, 2016};
-  expect_error<EmissionModelError>([&] { NeuralMoves::load(file, {&car2016, 1}); },
-                                   {"duplicate of models[0]"});
+  expect_error<EmissionModelError>(
+      [&] {
+        NeuralMoves::load(file, {&car2016, 1});
+      },
+      {"duplicate of models[0]"});
 }
 
 TEST_F(LoaderGuards, SelectiveLoad) {
@@ -507,8 +518,11 @@ TEST_F(LoaderGuards, SelectiveLoad) {
                                    {"models[1] (model year 2016", "63 rows"});
   // A class the file lacks.
   const VehicleClass diesel{SourceType::passenger_car, FuelType::diesel, 2015};
-  expect_error<EmissionModelError>([&] { NeuralMoves::load(path, {&diesel, 1}); },
-                                   {"no submodel for passenger_car:diesel:2015"});
+  expect_error<EmissionModelError>(
+      [&] {
+        NeuralMoves::load(path, {&diesel, 1});
+      },
+      {"no submodel for passenger_car:diesel:2015"});
 }
 
 TEST_F(LoaderGuards, SelectiveLoadWithIdsAfterTheWeights) {
@@ -541,10 +555,10 @@ TEST(JsonLayout, FindsElementsAroundStringsWithBrackets) {
 }
 
 TEST(JsonLayout, RefusesMisshapenText) {
-  for (const char* text : {R"({"models": [1, 2)", R"({"models": [1, 2,]})", R"({"models": {}})",
-                           R"({"other": []})", R"([{"models": []}])", R"({"models": [1]} x)",
-                           R"({"models": [1], "models": [2]})", R"({"models": [1, , 2]})",
-                           R"({"models": [1}])"}) {
+  for (const char* text :
+       {R"({"models": [1, 2)", R"({"models": [1, 2,]})", R"({"models": {}})", R"({"other": []})",
+        R"([{"models": []}])", R"({"models": [1]} x)", R"({"models": [1], "models": [2]})",
+        R"({"models": [1, , 2]})", R"({"models": [1}])"}) {
     EXPECT_FALSE(locate_top_level_array(text, "models").has_value()) << text;
   }
   EXPECT_TRUE(locate_top_level_array(R"({"models": []})", "models").has_value());
