@@ -77,6 +77,8 @@ eco::eval::EvalRow row_from_fields(const eco::scenario::ScenarioEntry& entry, co
 
 int run_parent(const Options& o, const std::vector<eco::scenario::ScenarioEntry>& scenarios) {
   eco::eval::load_eval_config(o.config);  // refuse a bad config before starting workers
+  const auto out_dir = std::filesystem::absolute(o.out).parent_path();
+  std::filesystem::create_directories(out_dir);
   std::vector<eco::eval::Task> tasks;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     for (int s = 0; s < o.seeds; ++s) tasks.push_back({i, s});
