@@ -2,6 +2,8 @@
 add_subdirectory(common)
 add_subdirectory(config)
 add_subdirectory(emissions)
+add_subdirectory(spat)
+add_subdirectory(control)
 add_subdirectory(scenario)
 add_subdirectory(metrics)
 add_subdirectory(sumo)

@@ -2,6 +2,7 @@
 // configs/eval/*.yaml: the episode timing and the emission fleet mapping of an evaluation.
 #include <filesystem>
 
+#include "control/nominal.hpp"
 #include "sumo/episode.hpp"
 
 namespace eco::eval {
@@ -9,6 +10,7 @@ namespace eco::eval {
 struct EvalConfig {
   sumo::EpisodeTiming timing;
   std::filesystem::path fleet_config;  // absolute
+  control::NominalParams nominal;
   std::filesystem::path source;
 };
 

@@ -7,11 +7,12 @@
 #include "common/files.hpp"
 #include "scenario/intersection.hpp"
 #include "scenario/routes.hpp"
+#include "sumo/policy_controller.hpp"
 
 namespace eco::eval {
 
 const std::vector<std::string>& available_methods() {
-  static const std::vector<std::string> methods = {"idm"};
+  static const std::vector<std::string> methods = {"idm", "nominal"};
   return methods;
 }
 
@@ -73,7 +74,11 @@ EvalRow ScenarioEvaluator::evaluate(const scenario::ScenarioEntry& entry, int se
   spec.seed = seed;
   spec.timing = t;
   sumo::EpisodeRunner runner(simulation_, emissions_);
-  EvalRow row{entry, method_, seed, runner.run(spec, nullptr)};
+  std::unique_ptr<control::Policy> policy;
+  if (method_ == "nominal") policy = std::make_unique<control::NominalPolicy>(config_.nominal);
+  std::optional<sumo::PolicyController> controller;
+  if (policy) controller.emplace(*policy, scenario::kAvType, t.step_s);
+  EvalRow row{entry, method_, seed, runner.run(spec, controller ? &*controller : nullptr)};
   if (seed != 0) std::filesystem::remove(spec.route_file);
   return row;
 }

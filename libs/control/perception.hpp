@@ -1,0 +1,32 @@
+#pragma once
+// What an AV's policy sees at one step, from its own sensors and V2X: the ego state, the vehicles
+// around it, and its signal's phase and timing. The same struct feeds the in-process evaluation
+// and the DDS deployment, so both compute the same actions.
+#include <optional>
+
+#include "control/idm.hpp"
+#include "spat/signal_plan.hpp"
+
+namespace eco::control {
+
+struct Neighbour {
+  double gap_m = 0.0;  // bumper to bumper, positive ahead or behind
+  double speed_m_s = 0.0;
+};
+
+struct Perception {
+  double speed_m_s = 0.0;
+  double accel_m_s2 = 0.0;
+  double speed_limit_m_s = 0.0;  // the lane's limit times the vehicle's speed factor
+  double distance_to_stop_line_m = 0.0;
+  double lane_length_m = 0.0;
+  int lane_index = 0;
+  // The current lane does not continue the route: a lane change is due.
+  bool needs_lane_change = false;
+  std::optional<Neighbour> leader;
+  std::optional<Neighbour> follower;
+  std::optional<Neighbour> left_leader, left_follower, right_leader, right_follower;
+  std::optional<spat::MovementTiming> signal;  // none once past the stop line or without SPaT
+};
+
+}  // namespace eco::control
