@@ -1,3 +1,6 @@
 add_subdirectory(scenarios)
 add_subdirectory(emissions)
 add_subdirectory(eval)
+add_subdirectory(spat)
+add_subdirectory(policy)
+add_subdirectory(simulator)

@@ -1,6 +1,7 @@
 #include "eval/eval_config.hpp"
 
 #include "config/yaml_section.hpp"
+#include "control/nominal_config.hpp"
 
 namespace eco::eval {
 
@@ -21,20 +22,7 @@ EvalConfig load_eval_config(const std::filesystem::path& file) {
     throw emissions.error("fleet", "file " + c.fleet_config.string() + " does not exist");
   }
   emissions.reject_unknown_keys();
-  const config::Section nominal = root.section_or_empty("nominal");
-  control::NominalParams& n = c.nominal;
-  n.step_s = c.timing.step_s;
-  n.max_accel_m_s2 = nominal.number_or("max_accel_m_s2", {0.1, 10}, n.max_accel_m_s2);
-  n.max_decel_m_s2 = nominal.number_or("max_decel_m_s2", {0.1, 15}, n.max_decel_m_s2);
-  n.min_speed_m_s = nominal.number_or("min_speed_m_s", {0, 5}, n.min_speed_m_s);
-  const config::Section idm = nominal.section_or_empty("idm");
-  n.idm.max_accel_m_s2 = idm.number_or("accel_m_s2", {0.1, 10}, n.idm.max_accel_m_s2);
-  n.idm.comfort_decel_m_s2 = idm.number_or("decel_m_s2", {0.1, 15}, n.idm.comfort_decel_m_s2);
-  n.idm.time_headway_s = idm.number_or("tau_s", {0.1, 5}, n.idm.time_headway_s);
-  n.idm.min_gap_m = idm.number_or("min_gap_m", {0, 20}, n.idm.min_gap_m);
-  n.idm.delta = idm.number_or("delta", {1, 10}, n.idm.delta);
-  idm.reject_unknown_keys();
-  nominal.reject_unknown_keys();
+  c.nominal = control::read_nominal_params(root.section_or_empty("nominal"), c.timing.step_s);
   root.reject_unknown_keys();
   return c;
 }

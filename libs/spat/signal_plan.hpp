@@ -34,10 +34,4 @@ struct MovementTiming {
   double time_to_change_s = 0.0;
 };
 
-// Timing of `link` when the plan is in phase `phase` with `remaining_s` left in it. Throws
-// std::out_of_range for a link or phase the plan lacks; a link that is never green gets
-// infinite times.
-MovementTiming movement_timing(const SignalPlan& plan, std::size_t phase, double remaining_s,
-                               std::size_t link);
-
 }  // namespace eco::spat

@@ -79,7 +79,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
     result.collisions += Simulation::getCollidingVehiclesNumber();
 
     for (const auto& id : Simulation::getDepartedIDList()) {
-      if (Vehicle::getRoadID(id) != spec.approach_edge) continue;
+      if (!spec.approach_edge.empty() && Vehicle::getRoadID(id) != spec.approach_edge) continue;
       slot[id] = active.size();
       active.push_back(
           {id, emissions_.group_of(Vehicle::getTypeID(id)), now + 0.5 * dt >= timing.warmup_s});
@@ -102,7 +102,8 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
     batch.clear();
     for (std::size_t i = 0; i < active.size(); ++i) {
       Tracked& v = active[i];
-      if (!v.crossed && Vehicle::getRoadID(v.id) != spec.approach_edge) {
+      if (!v.crossed && !spec.approach_edge.empty() &&
+          Vehicle::getRoadID(v.id) != spec.approach_edge) {
         v.crossed = true;
         recorder.cross_stop_line(v.id, now);
       }
@@ -116,6 +117,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
       const Tracked& v = active[e.vehicle];
       recorder.sample(v.id, dt, {v.speed_m_s, e.co2_g_per_s, Vehicle::getCO2Emission(v.id)});
     }
+    if (spec.on_step && !spec.on_step()) break;
   }
   result.metrics = recorder.summary();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -2,6 +2,7 @@
 // One episode of a scenario: warm-up without control or metrics, then the measured horizon with
 // the AV controller (if any) acting before each step and every approach vehicle's trip recorded.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,13 @@ struct EpisodeTiming {
 struct EpisodeSpec {
   std::filesystem::path net_file;
   std::filesystem::path route_file;
-  std::string approach_edge;  // trips and throughput are measured for vehicles departing here
-  int seed = 0;               // SUMO's own random seed for this episode
+  // Trips and throughput are measured for vehicles departing here; empty: every vehicle, and
+  // throughput counts arrivals.
+  std::string approach_edge;
+  int seed = 0;  // SUMO's own random seed for this episode
   EpisodeTiming timing;
+  // Called after every step; returning false ends the episode early (a service being stopped).
+  std::function<bool()> on_step;
 };
 
 // Acts on the AVs before each measured step; the IDM baseline has none and leaves them to SUMO.

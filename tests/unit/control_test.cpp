@@ -1,20 +1,75 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "control/idm.hpp"
 #include "control/nominal.hpp"
 #include "control/policy.hpp"
 #include "spat/signal_plan.hpp"
+#include "spat/spat_frame.hpp"
 
 namespace eco {
 namespace {
+
+using spat::colour_of;
+using spat::LinkColour;
+using spat::MovementTiming;
+using spat::SignalPlan;
+
+// An independent reading of a fixed-time plan, walking its phases directly: the oracle that
+// SPaT encoding followed by decoding must agree with.
+MovementTiming movement_timing(const SignalPlan& plan, std::size_t phase, double remaining_s,
+                               std::size_t link) {
+  if (phase >= plan.phases.size()) throw std::out_of_range("signal plan has no such phase");
+  for (const auto& p : plan.phases) {
+    if (link >= p.state.size()) throw std::out_of_range("signal plan has no such link");
+  }
+  const std::size_t n = plan.phases.size();
+  const auto colour_at = [&](std::size_t k) { return colour_of(plan.phases[k % n].state[link]); };
+
+  MovementTiming t;
+  t.colour = colour_at(phase);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  // Walk forward through at most two cycles: the rest of this colour, then the next green.
+  double elapsed = remaining_s;
+  std::size_t k = phase;
+  while (k < phase + 2 * n && colour_at(k + 1) == t.colour)
+    elapsed += plan.phases[++k % n].duration_s;
+  t.time_to_change_s = k < phase + 2 * n ? elapsed : inf;
+  if (t.colour == LinkColour::green) {
+    t.time_to_green_s = 0.0;
+    t.green_duration_s = t.time_to_change_s;
+    return t;
+  }
+  while (k < phase + 2 * n && colour_at(k + 1) != LinkColour::green) {
+    elapsed += plan.phases[++k % n].duration_s;
+  }
+  if (k >= phase + 2 * n) {
+    t.time_to_green_s = t.green_duration_s = inf;
+    return t;
+  }
+  t.time_to_green_s = elapsed;
+  double green = 0.0;
+  std::size_t g = k + 1;
+  for (; g < k + 1 + n && colour_at(g) == LinkColour::green; ++g)
+    green += plan.phases[g % n].duration_s;
+  t.green_duration_s = green;
+  return t;
+}
+
+MovementTiming via_spat(const SignalPlan& plan, std::size_t phase, double remaining,
+                        std::size_t link) {
+  const double now = 100.0;
+  spat::ControllerState c{"C", plan, phase, now + remaining};
+  return spat::decode_timing(spat::encode_spat(c, 7, now), static_cast<int>(link), now);
+}
 
 // Link 0: 27 s green, 3 s yellow, 30 s red.
 spat::SignalPlan plan() { return {{{27, "G"}, {3, "y"}, {2, "r"}, {26, "r"}, {2, "r"}}}; }
 
 TEST(SignalPlan, TimingDuringGreen) {
-  const auto t = spat::movement_timing(plan(), 0, 10.0, 0);
+  const auto t = via_spat(plan(), 0, 10.0, 0);
   EXPECT_EQ(t.colour, spat::LinkColour::green);
   EXPECT_EQ(t.time_to_green_s, 0.0);
   EXPECT_EQ(t.green_duration_s, 10.0);  // what is left of it
@@ -22,11 +77,11 @@ TEST(SignalPlan, TimingDuringGreen) {
 }
 
 TEST(SignalPlan, TimingDuringYellowAndRed) {
-  const auto y = spat::movement_timing(plan(), 1, 1.0, 0);
+  const auto y = via_spat(plan(), 1, 1.0, 0);
   EXPECT_EQ(y.colour, spat::LinkColour::yellow);
   EXPECT_EQ(y.time_to_green_s, 1.0 + 30.0);
   EXPECT_EQ(y.green_duration_s, 27.0);
-  const auto r = spat::movement_timing(plan(), 3, 5.0, 0);  // red phases merge
+  const auto r = via_spat(plan(), 3, 5.0, 0);  // red phases merge
   EXPECT_EQ(r.colour, spat::LinkColour::red);
   EXPECT_EQ(r.time_to_green_s, 7.0);
   EXPECT_EQ(r.time_to_change_s, 7.0);
@@ -34,9 +89,49 @@ TEST(SignalPlan, TimingDuringYellowAndRed) {
 
 TEST(SignalPlan, NeverGreenAndBadIndices) {
   const spat::SignalPlan red{{{10, "r"}, {10, "r"}}};
-  EXPECT_TRUE(std::isinf(spat::movement_timing(red, 0, 3, 0).time_to_green_s));
-  EXPECT_THROW(spat::movement_timing(plan(), 9, 1, 0), std::out_of_range);
-  EXPECT_THROW(spat::movement_timing(plan(), 0, 1, 4), std::out_of_range);
+  EXPECT_TRUE(std::isinf(via_spat(red, 0, 3, 0).time_to_green_s));
+  EXPECT_THROW(via_spat(plan(), 9, 1, 0), std::out_of_range);
+  EXPECT_THROW(via_spat(plan(), 0, 1, 4), std::out_of_range);
+}
+
+TEST(Spat, DecodedTimingMatchesThePlanForEveryPhaseAndLink) {
+  // The generated protected-left program: 9 phases, links with different sequences.
+  const SignalPlan p{{{7, "rrG"},
+                      {3, "rry"},
+                      {2, "rrr"},
+                      {27, "GGr"},
+                      {3, "yyr"},
+                      {2, "rrr"},
+                      {9, "rrr"},
+                      {3, "rrr"},
+                      {2, "rrr"}}};
+  for (std::size_t phase = 0; phase < p.phases.size(); ++phase) {
+    for (double remaining : {0.5, p.phases[phase].duration_s}) {
+      for (std::size_t link = 0; link < 3; ++link) {
+        const auto a = movement_timing(p, phase, remaining, link);
+        const auto b = via_spat(p, phase, remaining, link);
+        EXPECT_EQ(a.colour, b.colour) << phase << " " << link;
+        EXPECT_NEAR(a.time_to_green_s, b.time_to_green_s, 1e-9) << phase << " " << link;
+        EXPECT_NEAR(a.green_duration_s, b.green_duration_s, 1e-9) << phase << " " << link;
+        EXPECT_NEAR(a.time_to_change_s, b.time_to_change_s, 1e-9) << phase << " " << link;
+      }
+    }
+  }
+}
+
+TEST(Spat, EventsFollowJ2735AndCoverACycle) {
+  const spat::ControllerState c{"C", plan(), 0, 110.0};
+  const auto frame = spat::encode_spat(c, 3, 100.0);
+  ASSERT_EQ(frame.movements.size(), 1u);
+  const auto& ev = frame.movements[0].events;
+  ASSERT_GE(ev.size(), 3u);
+  EXPECT_EQ(ev[0].phase, spat::MovementPhase::protected_movement_allowed);
+  EXPECT_EQ(ev[0].likely_end_s, 110.0);
+  EXPECT_EQ(ev[1].phase, spat::MovementPhase::permissive_clearance);
+  EXPECT_EQ(ev[1].likely_end_s, 113.0);
+  EXPECT_EQ(ev[2].phase, spat::MovementPhase::stop_and_remain);
+  EXPECT_EQ(ev[2].likely_end_s, 143.0);  // the red phases merge into one event
+  EXPECT_GE(ev.back().likely_end_s - 110.0, plan().cycle_s());
 }
 
 TEST(Idm, FreeRoadAndStandstill) {

@@ -1,0 +1,343 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Several hosts: UDPv4 on every interface with multicast discovery; for routed networks
+     without multicast, add initial peers or use a Fast DDS Discovery Server.
+     The per-topic QoS are the same as in the sibling profile; only transports and discovery
+     differ. Keep them in step when a topic is added. -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+    <participant profile_name="eco_participant">
+      <rtps>
+        <userTransports>
+          <transport_id>udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+    <!-- eco/v2x/spat: a broadcast, as over the air: newest wins -->
+    <data_writer profile_name="eco/v2x/spat">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <!-- eco/v2x/spat: a broadcast, as over the air: newest wins -->
+    <data_reader profile_name="eco/v2x/spat">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+    <!-- eco/v2x/map: late joiners get the map -->
+    <data_writer profile_name="eco/v2x/map">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_writer>
+    <!-- eco/v2x/map: late joiners get the map -->
+    <data_reader profile_name="eco/v2x/map">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_reader>
+    <!-- eco/v2x/vehicle_state: the emission monitor integrates every tick -->
+    <data_writer profile_name="eco/v2x/vehicle_state">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <!-- eco/v2x/vehicle_state: the emission monitor integrates every tick -->
+    <data_reader profile_name="eco/v2x/vehicle_state">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+    <!-- eco/v2x/perception: one frame per AV per tick -->
+    <data_writer profile_name="eco/v2x/perception">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>2</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <!-- eco/v2x/perception: one frame per AV per tick -->
+    <data_reader profile_name="eco/v2x/perception">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>2</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+    <!-- eco/control/command: one command per AV per tick -->
+    <data_writer profile_name="eco/control/command">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>2</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <!-- eco/control/command: one command per AV per tick -->
+    <data_reader profile_name="eco/control/command">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>2</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+    <!-- eco/sim/clock: closes each tick -->
+    <data_writer profile_name="eco/sim/clock">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <!-- eco/sim/clock: closes each tick -->
+    <data_reader profile_name="eco/sim/clock">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+    <!-- eco/sim/signal_controller: raw controller state for the SPaT service -->
+    <data_writer profile_name="eco/sim/signal_controller">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>2</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <!-- eco/sim/signal_controller: raw controller state for the SPaT service -->
+    <data_reader profile_name="eco/sim/signal_controller">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>2</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+    <!-- eco/sim/episode: a restarted service learns the running episode -->
+    <data_writer profile_name="eco/sim/episode">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>8</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_writer>
+    <!-- eco/sim/episode: a restarted service learns the running episode -->
+    <data_reader profile_name="eco/sim/episode">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>8</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_reader>
+    <!-- eco/fleet/emission_report: 1 Hz reports -->
+    <data_writer profile_name="eco/fleet/emission_report">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_writer>
+    <!-- eco/fleet/emission_report: 1 Hz reports -->
+    <data_reader profile_name="eco/fleet/emission_report">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_reader>
+    <!-- eco/fleet/trip: finished trips -->
+    <data_writer profile_name="eco/fleet/trip">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <!-- eco/fleet/trip: finished trips -->
+    <data_reader profile_name="eco/fleet/trip">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <resourceLimitsQos>
+          <max_samples>200000</max_samples>
+          <max_instances>20000</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+  </profiles>
+</dds>

@@ -1,0 +1,18 @@
+# eco-policy: the vehicle's brain. One process may serve one AV (--vehicle ID, an on-board unit)
+# or every AV of a simulation (the pooled case); several may serve disjoint AVs.
+dds:
+  profiles: ../dds/loopback.xml
+  domain: 0
+method: nominal          # nominal | idm (pass-through: every AV left to its driver model)
+step_s: 0.5              # the simulation step the accelerations are computed for
+spat_wait_ms: 40         # wait this long for the tick's SPaT before using the newest one held
+nominal:                 # same schema as configs/eval/default.yaml's nominal section
+  max_accel_m_s2: 2.6
+  max_decel_m_s2: 4.5
+  min_speed_m_s: 0.5
+  idm:
+    accel_m_s2: 2.6
+    decel_m_s2: 4.5
+    tau_s: 1.0
+    min_gap_m: 2.5
+    delta: 4

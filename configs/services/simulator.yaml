@@ -1,0 +1,11 @@
+# eco-simulator: the world. Runs one episode in SUMO, publishes every tick over DDS, waits for the
+# AVs' commands up to a deadline, applies them, and steps.
+dds:
+  profiles: ../dds/loopback.xml
+  domain: 0
+evaluation: ../eval/default.yaml   # episode timing, emission fleet and nominal parameters
+deadline_ms: 200        # how long a tick waits for its commands
+fallback: idm           # idm | nominal: what drives an AV whose command is late, missing or invalid
+max_accel_m_s2: 2.6     # commands outside [-max_decel, max_accel] are invalid
+max_decel_m_s2: 4.5
+wait_for_policy_s: 10   # at start, wait this long for a policy to subscribe (0: do not wait)

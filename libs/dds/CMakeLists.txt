@@ -1,0 +1,3 @@
+add_library(eco_dds participant.cpp)
+target_include_directories(eco_dds PUBLIC ${CMAKE_SOURCE_DIR}/libs)
+target_link_libraries(eco_dds PUBLIC eco_idl fastrtps fastcdr)

@@ -1,0 +1,67 @@
+#include "dds/participant.hpp"
+
+#include <mutex>
+
+namespace eco::dds {
+
+using eprosima::fastdds::dds::DomainParticipantFactory;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+// The factory keeps loaded profiles process-wide: load each file once.
+std::mutex g_profiles_mutex;
+std::map<std::string, bool> g_loaded_profiles;
+}  // namespace
+
+Participant::Participant(const ParticipantOptions& options) {
+  auto* factory = DomainParticipantFactory::get_instance();
+  {
+    std::lock_guard lock(g_profiles_mutex);
+    const std::string file = options.profiles.string();
+    if (!g_loaded_profiles[file]) {
+      if (!std::filesystem::exists(options.profiles)) {
+        throw DdsError("DDS profile file " + file + " does not exist");
+      }
+      if (factory->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
+        throw DdsError("DDS profile file " + file + " could not be loaded (malformed XML?)");
+      }
+      g_loaded_profiles[file] = true;
+    }
+  }
+  eprosima::fastdds::dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile("eco_participant", qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw DdsError(options.profiles.string() + " has no participant profile 'eco_participant'");
+  }
+  qos.name(options.name);
+  participant_ = factory->create_participant(options.domain, qos);
+  if (participant_ == nullptr) throw DdsError("cannot create a DDS participant");
+  publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
+  if (publisher_ == nullptr || subscriber_ == nullptr) {
+    throw DdsError("cannot create a DDS publisher or subscriber");
+  }
+}
+
+Participant::~Participant() {
+  // Entities go in reverse order of creation; writers and readers are gone already.
+  for (auto& [name, topic] : topics_) participant_->delete_topic(topic);
+  participant_->delete_publisher(publisher_);
+  participant_->delete_subscriber(subscriber_);
+  DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+eprosima::fastdds::dds::Topic* Participant::topic(const std::string& name,
+                                                  eprosima::fastdds::dds::TypeSupport type) {
+  const auto it = topics_.find(name);
+  if (it != topics_.end()) return it->second;
+  const std::string type_name = type.get_type_name();
+  if (participant_->find_type(type_name).empty()) type.register_type(participant_);
+  auto* topic =
+      participant_->create_topic(name, type_name, eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) throw DdsError("cannot create topic " + name);
+  topics_[name] = topic;
+  return topic;
+}
+
+}  // namespace eco::dds

@@ -1,0 +1,123 @@
+#pragma once
+// A DDS domain participant configured from the project's XML QoS profiles, with typed writers
+// and readers whose QoS comes from the profile named after their topic.
+#include <chrono>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace eco::dds {
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ParticipantOptions {
+  std::filesystem::path profiles;  // configs/dds/loopback.xml or udp.xml
+  int domain = 0;
+  std::string name;  // shown by DDS tools, e.g. "eco-simulator"
+};
+
+class Participant {
+ public:
+  explicit Participant(const ParticipantOptions& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  // The topic of `type_name`, registering the type and creating the topic on first use.
+  eprosima::fastdds::dds::Topic* topic(const std::string& name,
+                                       eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+
+ private:
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+template <typename T, typename PubSubType>
+class Writer {
+ public:
+  Writer(Participant& participant, const std::string& topic)
+      : participant_(participant),
+        writer_(participant.publisher()->create_datawriter_with_profile(
+            participant.topic(topic, eprosima::fastdds::dds::TypeSupport(new PubSubType())),
+            topic)) {
+    if (writer_ == nullptr) throw DdsError("cannot create a writer on " + topic);
+  }
+  ~Writer() { participant_.publisher()->delete_datawriter(writer_); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  bool write(const T& sample) { return writer_->write(const_cast<T*>(&sample)); }
+  std::size_t matched() const {
+    eprosima::fastdds::dds::PublicationMatchedStatus status;
+    writer_->get_publication_matched_status(status);
+    return static_cast<std::size_t>(status.current_count);
+  }
+
+ private:
+  Participant& participant_;
+  eprosima::fastdds::dds::DataWriter* writer_;
+};
+
+template <typename T, typename PubSubType>
+class Reader {
+ public:
+  Reader(Participant& participant, const std::string& topic)
+      : participant_(participant),
+        reader_(participant.subscriber()->create_datareader_with_profile(
+            participant.topic(topic, eprosima::fastdds::dds::TypeSupport(new PubSubType())),
+            topic)) {
+    if (reader_ == nullptr) throw DdsError("cannot create a reader on " + topic);
+  }
+  ~Reader() { participant_.subscriber()->delete_datareader(reader_); }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  // Every valid sample received since the last call.
+  std::vector<T> take() {
+    std::vector<T> out;
+    T sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader_->take_next_sample(&sample, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) out.push_back(sample);
+    }
+    return out;
+  }
+  // Blocks until a sample is unread or the timeout passes; true when one is.
+  bool wait(std::chrono::nanoseconds timeout) {
+    const auto s = std::chrono::duration_cast<std::chrono::seconds>(timeout);
+    const auto ns = timeout - s;
+    return reader_->wait_for_unread_message(eprosima::fastrtps::Duration_t(
+        static_cast<int32_t>(s.count()), static_cast<uint32_t>(ns.count())));
+  }
+  std::size_t matched() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return static_cast<std::size_t>(status.current_count);
+  }
+
+ private:
+  Participant& participant_;
+  eprosima::fastdds::dds::DataReader* reader_;
+};
+
+}  // namespace eco::dds

@@ -1,0 +1,61 @@
+#include "sumo/av_fleet.hpp"
+
+#include <libsumo/libsumo.h>
+
+#include <algorithm>
+
+namespace eco::sumo {
+
+LocalPerception perceive(const std::string& id) {
+  using libsumo::Vehicle;
+  LocalPerception out;
+  out.vehicle_id = id;
+  control::Perception& p = out.perception;
+  p.speed_m_s = Vehicle::getSpeed(id);
+  p.accel_m_s2 = Vehicle::getAcceleration(id);
+  p.speed_limit_m_s = Vehicle::getAllowedSpeed(id);
+  p.lane_index = Vehicle::getLaneIndex(id);
+  const std::string lane = Vehicle::getLaneID(id);
+  p.lane_length_m = libsumo::Lane::getLength(lane);
+  for (const auto& best : Vehicle::getBestLanes(id)) {
+    if (best.laneID == lane) p.needs_lane_change = best.bestLaneOffset != 0;
+  }
+  // TraCI measures the leader distance from the ego's front plus its minGap: add it back for
+  // the bumper-to-bumper gap the controllers reason with.
+  const auto leader = Vehicle::getLeader(id, 250.0);
+  if (!leader.first.empty()) {
+    p.leader =
+        control::Neighbour{leader.second + Vehicle::getMinGap(id), Vehicle::getSpeed(leader.first)};
+  }
+  const auto next = Vehicle::getNextTLS(id);
+  if (!next.empty()) {
+    p.distance_to_stop_line_m = next.front().dist;
+    out.intersection_id = next.front().id;
+    out.signal_group = next.front().tlIndex;
+  }
+  return out;
+}
+
+AvFleet::AvFleet(std::string av_type, double step_s)
+    : av_type_(std::move(av_type)), step_s_(step_s) {}
+
+std::vector<std::string> AvFleet::controllable() {
+  using libsumo::Vehicle;
+  std::vector<std::string> out;
+  for (const auto& id : Vehicle::getIDList()) {
+    if (released_.contains(id) || Vehicle::getTypeID(id) != av_type_) continue;
+    if (Vehicle::getNextTLS(id).empty()) {
+      Vehicle::setSpeed(id, -1.0);
+      released_.insert(id);
+      continue;
+    }
+    out.push_back(id);
+  }
+  return out;
+}
+
+void AvFleet::apply(const std::string& id, double speed_m_s, std::optional<double> accel) {
+  libsumo::Vehicle::setSpeed(id, accel ? std::max(0.0, speed_m_s + *accel * step_s_) : -1.0);
+}
+
+}  // namespace eco::sumo

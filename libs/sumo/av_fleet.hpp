@@ -1,0 +1,40 @@
+#pragma once
+// The AVs a controller commands at one step, what each of them perceives, and how a decision
+// reaches SUMO: setSpeed(v + a·dt) with SUMO's safety checks on (never Vehicle::setAcceleration:
+// in SUMO 1.15 it delivers about half the requested acceleration), or setSpeed(-1) to leave the
+// vehicle to SUMO's own driver model. Past its last signal an AV is handed back to SUMO for good.
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "control/perception.hpp"
+
+namespace eco::sumo {
+
+// An AV's perception from its own sensors, and which signal group it approaches (SPaT is
+// joined in by whoever holds the SPaT).
+struct LocalPerception {
+  std::string vehicle_id;
+  control::Perception perception;  // `signal` left empty
+  std::string intersection_id;     // empty without a signal ahead
+  int signal_group = -1;
+};
+
+LocalPerception perceive(const std::string& vehicle_id);
+
+class AvFleet {
+ public:
+  AvFleet(std::string av_type, double step_s);
+  // The AVs with a signal ahead, in SUMO's vehicle order.
+  std::vector<std::string> controllable();
+  // Applies one decision: an acceleration, or none for SUMO's driver model this step.
+  void apply(const std::string& vehicle_id, double speed_m_s, std::optional<double> accel_m_s2);
+
+ private:
+  std::string av_type_;
+  double step_s_;
+  std::set<std::string> released_;
+};
+
+}  // namespace eco::sumo

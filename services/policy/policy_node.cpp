@@ -1,0 +1,135 @@
+#include "policy_node.hpp"
+
+#include <iostream>
+
+#include "control/nominal_config.hpp"
+#include "dds/topics.hpp"
+#include "service/runtime.hpp"
+#include "service/service_config.hpp"
+#include "v2x/convert.hpp"
+
+namespace eco::policy_service {
+namespace {
+
+// The pass-through policy: every AV keeps its own driver model (the IDM baseline, deployed).
+class PassThrough final : public control::Policy {
+ public:
+  std::string name() const override { return "idm"; }
+  std::optional<double> acceleration(const control::Perception&) override { return std::nullopt; }
+};
+
+}  // namespace
+
+PolicyConfig load_policy_config(const std::filesystem::path& file) {
+  const config::Section root = config::load_file(file);
+  PolicyConfig c;
+  c.dds = service::read_dds_options(root, "eco-policy");
+  c.method = root.choice_or("method", {"nominal", "idm"}, "nominal");
+  const double step = root.number_or("step_s", {0.05, 2.0}, 0.5);
+  c.spat_wait_ms = static_cast<int>(root.integer_or("spat_wait_ms", {0, 10000}, 40));
+  c.nominal = control::read_nominal_params(root.section_or_empty("nominal"), step);
+  root.reject_unknown_keys();
+  return c;
+}
+
+PolicyNode::PolicyNode(const PolicyConfig& config, VehicleFilter filter)
+    : config_(config),
+      filter_(std::move(filter)),
+      policy_(config.method == "idm"
+                  ? std::unique_ptr<control::Policy>(std::make_unique<PassThrough>())
+                  : std::make_unique<control::NominalPolicy>(config.nominal)),
+      participant_(config.dds),
+      clock_(participant_, dds::topics::kClock),
+      perception_(participant_, dds::topics::kPerception),
+      spat_(participant_, dds::topics::kSpat),
+      commands_(participant_, dds::topics::kCommand) {}
+
+void PolicyNode::absorb_inputs() {
+  for (const auto& m : spat_.take()) {
+    spat::SpatFrame frame;
+    if (const auto why = v2x::from_message(m, frame)) {
+      if (rejected_++ % 100 == 0) std::cerr << "eco-policy: refused SPaT: " << *why << "\n";
+      continue;
+    }
+    auto& held = latest_spat_[frame.intersection_id];
+    if (frame.tick >= held.tick || held.intersection_id.empty()) held = std::move(frame);
+  }
+  for (const auto& m : perception_.take()) {
+    if (!filter_.serves(m.vehicle_id())) continue;
+    sumo::LocalPerception p;
+    if (const auto why = v2x::from_message(m, p)) {
+      if (rejected_++ % 100 == 0) std::cerr << "eco-policy: refused perception: " << *why << "\n";
+      continue;
+    }
+    latest_perception_[m.vehicle_id()] = {m.tick(), std::move(p)};
+  }
+}
+
+void PolicyNode::serve_tick(const eco_msgs::sim::Clock& clock) {
+  const std::uint64_t tick = clock.tick();
+  std::vector<std::string> served;
+  for (const auto& id : clock.avs()) {
+    if (filter_.serves(id)) served.push_back(id);
+  }
+  if (served.empty()) return;
+  // Every input of the tick was published before its clock, but over other topics: give them
+  // a moment to arrive.
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.spat_wait_ms);
+  const auto complete = [&] {
+    for (const auto& id : served) {
+      const auto p = latest_perception_.find(id);
+      if (p == latest_perception_.end() || p->second.first != tick) return false;
+      const auto& intersection = p->second.second.intersection_id;
+      const auto s = latest_spat_.find(intersection);
+      if (!intersection.empty() && (s == latest_spat_.end() || s->second.tick != tick))
+        return false;
+    }
+    return true;
+  };
+  absorb_inputs();
+  while (!complete() && std::chrono::steady_clock::now() < deadline) {
+    perception_.wait(std::chrono::milliseconds(2));
+    absorb_inputs();
+  }
+  for (const auto& id : served) {
+    const auto p = latest_perception_.find(id);
+    if (p == latest_perception_.end() || p->second.first != tick) continue;  // no perception
+    sumo::LocalPerception local = p->second.second;
+    const auto s = latest_spat_.find(local.intersection_id);
+    if (s != latest_spat_.end()) {
+      if (s->second.tick != tick) ++stale_spat_;
+      try {
+        local.perception.signal =
+            spat::decode_timing(s->second, local.signal_group, clock.time_s());
+      } catch (const std::out_of_range&) {
+        // No such signal group in that SPaT: drive without it (the nominal falls back to IDM).
+      }
+    }
+    const std::optional<double> a = policy_->acceleration(local.perception);
+    eco_msgs::control::ActuationCommand c;
+    c.vehicle_id(id);
+    c.tick(tick);
+    c.defer(!a.has_value());
+    c.accel_m_s2(a.value_or(0.0));
+    c.nominal_m_s2(a.value_or(0.0));
+    c.residual_m_s2(0.0);
+    c.policy(policy_->name());
+    c.policy_version(0);
+    commands_.write(c);
+  }
+}
+
+void PolicyNode::run(const std::filesystem::path& health_file) {
+  service::HealthFile health(health_file);
+  while (!service::stop_requested()) {
+    health.beat();
+    if (!clock_.wait(std::chrono::milliseconds(200))) {
+      absorb_inputs();
+      continue;
+    }
+    for (const auto& clock : clock_.take()) serve_tick(clock);
+  }
+}
+
+}  // namespace eco::policy_service

@@ -1,0 +1,62 @@
+#pragma once
+// A vehicle's policy service: for each tick of the simulator's clock it joins every served AV's
+// perception with its intersection's SPaT, asks the driving policy, and sends one command.
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+
+#include "control/policy.hpp"
+#include "dds/participant.hpp"
+#include "idl/controlPubSubTypes.h"
+#include "idl/simPubSubTypes.h"
+#include "idl/v2xPubSubTypes.h"
+#include "spat/spat_frame.hpp"
+#include "sumo/av_fleet.hpp"
+
+namespace eco::policy_service {
+
+struct PolicyConfig {
+  dds::ParticipantOptions dds;
+  std::string method = "nominal";
+  control::NominalParams nominal;
+  int spat_wait_ms = 40;
+};
+
+PolicyConfig load_policy_config(const std::filesystem::path& file);
+
+// Which AVs this process serves: the listed ones (an on-board unit), or all but the excluded.
+struct VehicleFilter {
+  std::set<std::string> only;
+  std::set<std::string> exclude;
+  bool serves(const std::string& id) const {
+    return only.empty() ? !exclude.contains(id) : only.contains(id);
+  }
+};
+
+class PolicyNode {
+ public:
+  PolicyNode(const PolicyConfig& config, VehicleFilter filter);
+  void run(const std::filesystem::path& health_file);
+
+ private:
+  void serve_tick(const eco_msgs::sim::Clock& clock);
+  void absorb_inputs();
+
+  PolicyConfig config_;
+  VehicleFilter filter_;
+  std::unique_ptr<control::Policy> policy_;
+  dds::Participant participant_;
+  dds::Reader<eco_msgs::sim::Clock, eco_msgs::sim::ClockPubSubType> clock_;
+  dds::Reader<eco_msgs::v2x::Perception, eco_msgs::v2x::PerceptionPubSubType> perception_;
+  dds::Reader<eco_msgs::v2x::Spat, eco_msgs::v2x::SpatPubSubType> spat_;
+  dds::Writer<eco_msgs::control::ActuationCommand, eco_msgs::control::ActuationCommandPubSubType>
+      commands_;
+  std::map<std::string, spat::SpatFrame> latest_spat_;  // per intersection
+  std::map<std::string, std::pair<std::uint64_t, sumo::LocalPerception>> latest_perception_;
+  long rejected_ = 0;
+  long stale_spat_ = 0;
+};
+
+}  // namespace eco::policy_service

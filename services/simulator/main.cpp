@@ -1,0 +1,158 @@
+// eco-simulator: one SUMO episode in lockstep with the deployed policy services over DDS.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+
+#include "common/csv.hpp"
+#include "common/files.hpp"
+#include "dds/topics.hpp"
+#include "emissions/fleet_emissions.hpp"
+#include "eval/result_row.hpp"
+#include "idl/simPubSubTypes.h"
+#include "scenario/catalog.hpp"
+#include "service/runtime.hpp"
+#include "simulator_node.hpp"
+#include "sumo/simulation.hpp"
+
+namespace {
+
+struct Request {
+  std::string config;
+  std::string catalog;
+  std::string scenario;
+  std::string net;
+  std::string routes;
+  std::string approach_edge;
+  std::string out;
+  std::string method_label = "dds";
+  std::string profiles;
+  std::string health_file;
+  int domain = -1;
+  int seed = 0;
+  double realtime = 0.0;
+};
+
+eco::scenario::ScenarioEntry resolve(const Request& r) {
+  if (!r.catalog.empty()) {
+    for (auto& e : eco::scenario::read_catalog(r.catalog)) {
+      if (e.scenario_id == r.scenario) return e;
+    }
+    throw std::runtime_error("scenario '" + r.scenario + "' is not in " + r.catalog);
+  }
+  eco::scenario::ScenarioEntry e;
+  e.scenario_id = std::filesystem::path(r.net).stem().string();
+  e.net_file = r.net;
+  e.route_file = r.routes;
+  e.approach_edge = r.approach_edge;
+  e.demand_duration_s = 1e12;
+  for (const auto& f : {e.net_file, e.route_file}) {
+    if (!std::filesystem::exists(f)) throw std::runtime_error(f.string() + ": cannot be read");
+  }
+  return e;
+}
+
+int run(const Request& r) {
+  auto config = eco::simulator::load_simulator_config(r.config);
+  if (!r.profiles.empty()) config.dds.profiles = r.profiles;
+  if (r.domain >= 0) config.dds.domain = r.domain;
+  config.realtime_factor = r.realtime;
+  const auto entry = resolve(r);
+  const auto& timing = config.evaluation.timing;
+  if (timing.warmup_s + timing.horizon_s > entry.demand_duration_s + 1e-9) {
+    throw std::runtime_error(entry.scenario_id +
+                             ": warm-up + horizon exceed the scenario's demand");
+  }
+
+  eco::service::install_stop_handlers();
+  eco::service::HealthFile health(r.health_file);
+  health.beat("starting");
+  eco::dds::Participant participant(config.dds);
+  eco::dds::Writer<eco_msgs::sim::EpisodeEvent, eco_msgs::sim::EpisodeEventPubSubType> events(
+      participant, eco::dds::topics::kEpisode);
+  const std::string episode_id =
+      entry.scenario_id + "-s" + std::to_string(r.seed) + "-" +
+      std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
+  eco::simulator::DdsLockstep lockstep(config, participant, episode_id);
+  lockstep.wait_for_policy();
+
+  auto emissions = eco::emissions::FleetEmissions::from_config(config.evaluation.fleet_config);
+  eco::sumo::Simulation simulation;
+  eco::sumo::EpisodeRunner runner(simulation, emissions);
+  eco::sumo::EpisodeSpec spec{entry.net_file, entry.route_file, entry.approach_edge,
+                              r.seed,         timing,           {}};
+  const auto announce = [&](eco_msgs::sim::EpisodeEventKind kind, const std::string& detail) {
+    eco_msgs::sim::EpisodeEvent e;
+    e.episode_id(episode_id);
+    e.kind(kind);
+    e.scenario_id(entry.scenario_id);
+    e.seed(r.seed);
+    e.commands_applied(lockstep.counts().applied);
+    e.commands_missed(lockstep.counts().missed);
+    e.detail(detail);
+    events.write(e);
+  };
+  announce(eco_msgs::sim::EPISODE_STARTED, "");
+  spec.on_step = [&] {
+    health.beat("running");
+    return !eco::service::stop_requested();
+  };
+  const auto result = runner.run(spec, &lockstep);
+  const auto& counts = lockstep.counts();
+  const bool stopped = eco::service::stop_requested();
+  announce(stopped ? eco_msgs::sim::EPISODE_ABORTED : eco_msgs::sim::EPISODE_FINISHED,
+           stopped ? "stopped by signal" : "");
+  std::cout << "episode " << episode_id << ": " << result.steps << " steps, commands applied "
+            << counts.applied << ", missed " << counts.missed << ", invalid " << counts.invalid
+            << ", duplicated " << counts.duplicated << ", co2 " << result.metrics.co2_g_per_veh
+            << " g/veh, collisions " << result.collisions << "\n";
+  if (!r.out.empty()) {
+    const eco::eval::EvalRow row{entry, r.method_label, r.seed, result};
+    eco::write_file_atomically(
+        r.out, eco::csv::join_row(eco::eval::result_columns()) +
+                   ",commands_applied,commands_missed,commands_invalid,commands_duplicated\n" +
+                   eco::csv::join_row(eco::eval::result_fields(row)) + "," +
+                   std::to_string(counts.applied) + "," + std::to_string(counts.missed) + "," +
+                   std::to_string(counts.invalid) + "," + std::to_string(counts.duplicated) + "\n");
+  }
+  return stopped ? 130 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Simulator service: one SUMO episode in lockstep with the policies over DDS"};
+  Request r;
+  app.add_option("--config", r.config, "Service config (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  auto* catalog = app.add_option("--catalog", r.catalog, "catalog.csv of a generated suite")
+                      ->check(CLI::ExistingFile);
+  app.add_option("--scenario", r.scenario, "Scenario id in the catalog")->needs(catalog);
+  auto* net =
+      app.add_option("--net", r.net, "A SUMO network with traffic lights")->excludes(catalog);
+  app.add_option("--routes", r.routes, "Route file for --net")->needs(net);
+  app.add_option("--approach-edge", r.approach_edge,
+                 "With --net: the edge whose vehicles are measured (default: every vehicle)");
+  app.add_option("--seed", r.seed, "Episode seed (SUMO's)")->check(CLI::Range(0, 1000000));
+  app.add_option("--out", r.out, "Write the episode's result row (CSV)");
+  app.add_option("--method-label", r.method_label, "Method name written in the result row");
+  app.add_option("--realtime", r.realtime,
+                 "Pace to this many times real time (0: as fast as possible)")
+      ->check(CLI::Range(0.0, 1000.0));
+  app.add_option("--profiles", r.profiles, "Fast DDS XML profiles (overrides the config)");
+  app.add_option("--domain", r.domain, "DDS domain (overrides the config)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--health-file", r.health_file, "Rewritten every second while healthy");
+  CLI11_PARSE(app, argc, argv);
+  if (r.catalog.empty() == r.net.empty() || (!r.catalog.empty() && r.scenario.empty()) ||
+      (!r.net.empty() && r.routes.empty())) {
+    std::cerr << "eco-simulator: error: give --catalog with --scenario, or --net with --routes\n";
+    return 2;
+  }
+  try {
+    return run(r);
+  } catch (const std::exception& e) {
+    std::cerr << "eco-simulator: error: " << e.what() << "\n";
+    return 2;
+  }
+}

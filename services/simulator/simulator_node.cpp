@@ -1,0 +1,162 @@
+#include "simulator_node.hpp"
+
+#include <libsumo/libsumo.h>
+
+#include <chrono>
+#include <iostream>
+#include <set>
+#include <thread>
+
+#include "dds/topics.hpp"
+#include "scenario/routes.hpp"
+#include "service/service_config.hpp"
+#include "v2x/convert.hpp"
+
+namespace eco::simulator {
+
+SimulatorConfig load_simulator_config(const std::filesystem::path& file) {
+  const config::Section root = config::load_file(file);
+  SimulatorConfig c;
+  c.dds = service::read_dds_options(root, "eco-simulator");
+  const auto evaluation =
+      service::config_relative(root, root.text_or("evaluation", "../eval/default.yaml"));
+  if (!std::filesystem::exists(evaluation)) {
+    throw root.error("evaluation", "file " + evaluation.string() + " does not exist");
+  }
+  c.evaluation = eval::load_eval_config(evaluation);
+  c.deadline_ms = static_cast<int>(root.integer_or("deadline_ms", {1, 60000}, c.deadline_ms));
+  c.fallback = root.choice_or("fallback", {"idm", "nominal"}, c.fallback);
+  c.max_accel_m_s2 = root.number_or("max_accel_m_s2", {0.1, 20}, c.max_accel_m_s2);
+  c.max_decel_m_s2 = root.number_or("max_decel_m_s2", {0.1, 20}, c.max_decel_m_s2);
+  c.wait_for_policy_s = root.number_or("wait_for_policy_s", {0, 3600}, c.wait_for_policy_s);
+  root.reject_unknown_keys();
+  return c;
+}
+
+DdsLockstep::DdsLockstep(const SimulatorConfig& config, dds::Participant& participant,
+                         std::string episode_id)
+    : config_(config),
+      episode_id_(std::move(episode_id)),
+      fleet_(scenario::kAvType, config.evaluation.timing.step_s),
+      signals_(participant, dds::topics::kSignalController),
+      perception_(participant, dds::topics::kPerception),
+      states_(participant, dds::topics::kVehicleState),
+      clock_(participant, dds::topics::kClock),
+      commands_(participant, dds::topics::kCommand) {
+  if (config.fallback == "nominal") {
+    fallback_ = std::make_unique<control::NominalPolicy>(config.evaluation.nominal);
+  }
+}
+
+void DdsLockstep::wait_for_policy() {
+  const auto until =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(config_.wait_for_policy_s);
+  while (commands_.matched() == 0 && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, double now) {
+  using libsumo::Vehicle;
+  for (const auto& [id, state] : lights_.states())
+    signals_.write(v2x::to_message(state, tick_, now));
+  for (const auto& id : Vehicle::getIDList()) {
+    eco_msgs::v2x::VehicleState s;
+    s.vehicle_id(id);
+    s.tick(tick_);
+    s.time_s(now);
+    s.vehicle_type(Vehicle::getTypeID(id));
+    s.is_av(s.vehicle_type() == scenario::kAvType);
+    s.lane_id(Vehicle::getLaneID(id));
+    s.lane_position_m(Vehicle::getLanePosition(id));
+    s.speed_m_s(Vehicle::getSpeed(id));
+    s.accel_m_s2(Vehicle::getAcceleration(id));
+    const auto pos = Vehicle::getPosition(id);
+    s.x_m(pos.x);
+    s.y_m(pos.y);
+    s.sumo_co2_mg_per_s(Vehicle::getCO2Emission(id));
+    states_.write(s);
+  }
+  eco_msgs::sim::Clock clock;
+  clock.simulation_id("eco-simulator");
+  clock.episode_id(episode_id_);
+  clock.tick(tick_);
+  clock.time_s(now);
+  clock.step_s(config_.evaluation.timing.step_s);
+  for (const auto& a : avs) {
+    perception_.write(v2x::to_message(a, tick_, now));
+    clock.avs().push_back(a.vehicle_id);
+  }
+  clock_.write(clock);  // last: it closes the tick
+}
+
+std::map<std::string, eco_msgs::control::ActuationCommand> DdsLockstep::collect_commands(
+    const std::vector<sumo::LocalPerception>& avs) {
+  std::set<std::string> waiting;
+  for (const auto& a : avs) waiting.insert(a.vehicle_id);
+  std::map<std::string, eco_msgs::control::ActuationCommand> valid;
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.deadline_ms);
+  while (!waiting.empty()) {
+    for (const auto& c : commands_.take()) {
+      if (c.tick() < tick_) continue;  // late answer to an earlier tick: already fell back
+      if (const auto why =
+              v2x::check_command(c, tick_, config_.max_accel_m_s2, config_.max_decel_m_s2)) {
+        if (counts_.invalid++ % 100 == 0)
+          std::cerr << "eco-simulator: refused a command for " << c.vehicle_id() << ": " << *why
+                    << "\n";
+        continue;
+      }
+      if (valid.contains(c.vehicle_id())) {
+        ++counts_.duplicated;
+        continue;
+      }
+      if (waiting.erase(c.vehicle_id()) == 1) valid[c.vehicle_id()] = c;
+    }
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (waiting.empty() || left <= std::chrono::nanoseconds(0)) break;
+    commands_.wait(std::min<std::chrono::nanoseconds>(left, std::chrono::milliseconds(5)));
+  }
+  return valid;
+}
+
+void DdsLockstep::before_step(double /*time_s*/) {
+  if (!lights_loaded_) {
+    lights_.load();
+    lights_loaded_ = true;
+  }
+  const double now = libsumo::Simulation::getTime();
+  std::vector<sumo::LocalPerception> avs;
+  for (const auto& id : fleet_.controllable()) avs.push_back(sumo::perceive(id));
+  publish_tick(avs, now);
+  const auto commands = avs.empty() ? decltype(collect_commands(avs)){} : collect_commands(avs);
+  std::optional<std::map<std::string, spat::SpatFrame>> spat;  // for the nominal fallback only
+  for (auto& a : avs) {
+    const auto c = commands.find(a.vehicle_id);
+    if (c != commands.end()) {
+      ++counts_.applied;
+      fleet_.apply(
+          a.vehicle_id, a.perception.speed_m_s,
+          c->second.defer() ? std::nullopt : std::optional<double>(c->second.accel_m_s2()));
+      continue;
+    }
+    ++counts_.missed;
+    std::optional<double> accel;
+    if (fallback_) {
+      if (!spat) spat = lights_.spat(tick_);
+      const auto frame = spat->find(a.intersection_id);
+      if (frame != spat->end())
+        a.perception.signal = spat::decode_timing(frame->second, a.signal_group, now);
+      accel = fallback_->acceleration(a.perception);
+    }
+    fleet_.apply(a.vehicle_id, a.perception.speed_m_s, accel);
+  }
+  ++tick_;
+  if (config_.realtime_factor > 0.0) {
+    static const auto start = std::chrono::steady_clock::now();
+    const auto due = start + std::chrono::duration<double>(now / config_.realtime_factor);
+    std::this_thread::sleep_until(due);
+  }
+}
+
+}  // namespace eco::simulator

@@ -1,0 +1,74 @@
+#pragma once
+// The simulator service: one SUMO episode in lockstep with the deployed services. Each tick it
+// publishes the signal controllers, every vehicle's state and every AV's perception, then the
+// clock; it waits for that tick's commands until the deadline, applies them, and steps. An AV
+// whose command is late, missing or invalid falls back to the configured controller and the miss
+// is counted: the simulator never waits on a dead service.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "control/policy.hpp"
+#include "dds/participant.hpp"
+#include "eval/eval_config.hpp"
+#include "idl/controlPubSubTypes.h"
+#include "idl/simPubSubTypes.h"
+#include "idl/v2xPubSubTypes.h"
+#include "sumo/av_fleet.hpp"
+#include "sumo/episode.hpp"
+#include "sumo/traffic_lights.hpp"
+
+namespace eco::simulator {
+
+struct SimulatorConfig {
+  dds::ParticipantOptions dds;
+  eval::EvalConfig evaluation;
+  int deadline_ms = 200;
+  std::string fallback = "idm";
+  double max_accel_m_s2 = 2.6;
+  double max_decel_m_s2 = 4.5;
+  double wait_for_policy_s = 10.0;
+  double realtime_factor = 0.0;  // 0: as fast as possible
+};
+
+SimulatorConfig load_simulator_config(const std::filesystem::path& file);
+
+struct LockstepCounts {
+  std::uint64_t applied = 0;     // valid commands applied
+  std::uint64_t missed = 0;      // AV-ticks that fell back
+  std::uint64_t invalid = 0;     // commands refused (NaN, out of range, wrong tick)
+  std::uint64_t duplicated = 0;  // a second command for the same AV and tick
+};
+
+// The AV controller of an episode run over DDS.
+class DdsLockstep final : public sumo::AvController {
+ public:
+  DdsLockstep(const SimulatorConfig& config, dds::Participant& participant, std::string episode_id);
+  void before_step(double time_s) override;
+  const LockstepCounts& counts() const { return counts_; }
+  void wait_for_policy();
+
+ private:
+  void publish_tick(const std::vector<sumo::LocalPerception>& avs, double now);
+  std::map<std::string, eco_msgs::control::ActuationCommand> collect_commands(
+      const std::vector<sumo::LocalPerception>& avs);
+
+  const SimulatorConfig& config_;
+  std::string episode_id_;
+  sumo::AvFleet fleet_;
+  sumo::TrafficLights lights_;
+  bool lights_loaded_ = false;
+  std::unique_ptr<control::Policy> fallback_;
+  std::uint64_t tick_ = 0;
+  LockstepCounts counts_;
+  dds::Writer<eco_msgs::sim::SignalController, eco_msgs::sim::SignalControllerPubSubType> signals_;
+  dds::Writer<eco_msgs::v2x::Perception, eco_msgs::v2x::PerceptionPubSubType> perception_;
+  dds::Writer<eco_msgs::v2x::VehicleState, eco_msgs::v2x::VehicleStatePubSubType> states_;
+  dds::Writer<eco_msgs::sim::Clock, eco_msgs::sim::ClockPubSubType> clock_;
+  dds::Reader<eco_msgs::control::ActuationCommand, eco_msgs::control::ActuationCommandPubSubType>
+      commands_;
+};
+
+}  // namespace eco::simulator
