@@ -1,10 +1,17 @@
 #include "eval/result_row.hpp"
 
+#include <cstdio>
+
 #include "common/csv.hpp"
 
 namespace eco::eval {
 namespace {
 std::string num(double x) { return csv::format_number(x); }
+std::string digest(std::uint64_t h) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
 }  // namespace
 
 const std::vector<std::string>& result_columns() {
@@ -34,6 +41,7 @@ const std::vector<std::string>& result_columns() {
                                              "collisions",
                                              "steps",
                                              "vehicle_updates",
+                                             "trajectory_digest",
                                              "wall_s"};
   return c;
 }
@@ -68,6 +76,7 @@ std::vector<std::string> result_fields(const EvalRow& r) {
           std::to_string(r.episode.collisions),
           std::to_string(r.episode.steps),
           std::to_string(r.episode.vehicle_updates),
+          digest(r.episode.trajectory_digest),
           num(r.episode.wall_s)};
 }
 

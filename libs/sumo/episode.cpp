@@ -12,6 +12,14 @@ namespace eco::sumo {
 namespace {
 
 // An approach vehicle while it is in the network.
+void mix(std::uint64_t& h, const void* data, std::size_t n) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= bytes[i];
+    h *= 0x100000001b3ULL;
+  }
+}
+
 struct Tracked {
   std::string id;
   std::size_t emission_group;  // index into the per-vehicle-type batches
@@ -109,6 +117,8 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
       }
       if (v.counted) {
         v.speed_m_s = Vehicle::getSpeed(v.id);
+        mix(result.trajectory_digest, v.id.data(), v.id.size());
+        mix(result.trajectory_digest, &v.speed_m_s, sizeof v.speed_m_s);
         batch.add(v.emission_group, i, v.speed_m_s, Vehicle::getAcceleration(v.id), 0.0);
       }
     }

@@ -1,6 +1,7 @@
 #pragma once
 // One episode of a scenario: warm-up without control or metrics, then the measured horizon with
 // the AV controller (if any) acting before each step and every approach vehicle's trip recorded.
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -42,6 +43,9 @@ struct EpisodeResult {
   long steps = 0;
   long vehicle_updates = 0;  // vehicles in the network summed over steps, all legs
   long collisions = 0;       // vehicles involved in collisions, as SUMO counts them
+  // FNV-1a over every approach vehicle's id and exact speed at every step: equal digests mean
+  // the same trajectories, bit for bit.
+  std::uint64_t trajectory_digest = 0xcbf29ce484222325ULL;
   double wall_s = 0.0;
 };
 

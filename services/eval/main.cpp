@@ -1,4 +1,6 @@
 // eco-eval: evaluates a method on the scenarios of a catalog, in parallel worker processes.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -9,6 +11,7 @@
 #include "common/files.hpp"
 #include "common/process.hpp"
 #include "common/progress.hpp"
+#include "eval/dds_deployment.hpp"
 #include "eval/eval_config.hpp"
 #include "eval/filter.hpp"
 #include "eval/scenario_evaluator.hpp"
@@ -24,6 +27,7 @@ struct Options {
   std::string filter;
   std::string config = ECO_DEFAULT_EVAL_CONFIG;
   std::string out;
+  std::string transport = "inprocess";
   int jobs = 1;
   int seeds = 1;
   bool quiet = false;
@@ -71,8 +75,34 @@ eco::eval::EvalRow row_from_fields(const eco::scenario::ScenarioEntry& entry, co
   row.episode.collisions = std::stol(table.cell(0, "collisions"));
   row.episode.steps = std::stol(table.cell(0, "steps"));
   row.episode.vehicle_updates = std::stol(table.cell(0, "vehicle_updates"));
+  row.episode.trajectory_digest = std::stoull(table.cell(0, "trajectory_digest"), nullptr, 16);
   row.episode.wall_s = std::stod(table.cell(0, "wall_s"));
   return row;
+}
+
+// The same tasks through the deployed services, one episode at a time on a private DDS domain.
+void run_through_services(const Options& o,
+                          const std::vector<eco::scenario::ScenarioEntry>& scenarios,
+                          const std::vector<eco::eval::Task>& tasks,
+                          const std::function<void(const eco::eval::TaskOutcome&)>& on_done) {
+  eco::eval::DdsDeploymentOptions d;
+  d.services_dir = eco::self_executable().parent_path().parent_path();
+  d.configs_dir = std::filesystem::path(ECO_DEFAULT_EVAL_CONFIG).parent_path().parent_path();
+  d.eval_config = std::filesystem::absolute(o.config);
+  d.catalog = std::filesystem::absolute(o.catalog);
+  d.method = o.method;
+  d.domain = 100 + static_cast<int>(::getpid() % 100);
+  eco::eval::DdsDeployment deployment(d);
+  for (const auto& task : tasks) {
+    eco::eval::TaskOutcome outcome{task, true, ""};
+    try {
+      outcome.payload = deployment.run(scenarios[task.scenario], task.seed);
+    } catch (const std::exception& e) {
+      outcome.ok = false;
+      outcome.payload = e.what();
+    }
+    on_done(outcome);
+  }
 }
 
 int run_parent(const Options& o, const std::vector<eco::scenario::ScenarioEntry>& scenarios) {
@@ -97,8 +127,7 @@ int run_parent(const Options& o, const std::vector<eco::scenario::ScenarioEntry>
   std::map<std::pair<std::size_t, int>, std::string> payloads;
   std::vector<std::string> failures;
   eco::Progress progress(tasks.size(), "episodes", !o.quiet);
-  eco::eval::WorkerPool pool(worker, o.jobs);
-  pool.run(tasks, [&](const eco::eval::TaskOutcome& outcome) {
+  const auto on_done = [&](const eco::eval::TaskOutcome& outcome) {
     if (outcome.ok) {
       payloads[{outcome.task.scenario, outcome.task.seed}] = outcome.payload;
     } else {
@@ -106,7 +135,12 @@ int run_parent(const Options& o, const std::vector<eco::scenario::ScenarioEntry>
                          std::to_string(outcome.task.seed) + ": " + outcome.payload);
     }
     progress.advance();
-  });
+  };
+  if (o.transport == "dds") {
+    run_through_services(o, scenarios, tasks, on_done);
+  } else {
+    eco::eval::WorkerPool(worker, o.jobs).run(tasks, on_done);
+  }
   progress.finish();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -144,6 +178,11 @@ int main(int argc, char** argv) {
   app.add_option("--config", o.config, "Evaluation config (YAML)")
       ->capture_default_str()
       ->check(CLI::ExistingFile);
+  app.add_option("--transport", o.transport,
+                 "inprocess: worker processes with SUMO and the policy in one process; dds: "
+                 "through eco-simulator, eco-spat and eco-policy over DDS (one episode at a time)")
+      ->check(CLI::IsMember({"inprocess", "dds"}))
+      ->capture_default_str();
   app.add_option("--jobs", o.jobs, "Worker processes")->check(CLI::Range(1, 256));
   app.add_option("--seeds", o.seeds, "Episodes per scenario, seeds 0..K-1")
       ->check(CLI::Range(1, 1000));

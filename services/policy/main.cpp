@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "eval/eval_config.hpp"
 #include "policy_node.hpp"
 #include "service/runtime.hpp"
 
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   std::string health_file;
   std::string profiles;
   std::string method;
+  std::string evaluation;
   int domain = -1;
   std::vector<std::string> only;
   std::vector<std::string> exclude;
@@ -24,6 +26,9 @@ int main(int argc, char** argv) {
   app.add_option("--profiles", profiles, "Fast DDS XML profiles (overrides the config)");
   app.add_option("--domain", domain, "DDS domain (overrides the config)")
       ->check(CLI::Range(0, 232));
+  app.add_option("--evaluation", evaluation,
+                 "Take the nominal parameters and step of this evaluation config")
+      ->check(CLI::ExistingFile);
   app.add_option("--health-file", health_file, "Rewritten every second while healthy");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -31,6 +36,7 @@ int main(int argc, char** argv) {
     if (!profiles.empty()) config.dds.profiles = profiles;
     if (domain >= 0) config.dds.domain = domain;
     if (!method.empty()) config.method = method;
+    if (!evaluation.empty()) config.nominal = eco::eval::load_eval_config(evaluation).nominal;
     eco::policy_service::VehicleFilter filter{{only.begin(), only.end()},
                                               {exclude.begin(), exclude.end()}};
     eco::service::install_stop_handlers();

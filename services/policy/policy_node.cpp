@@ -51,8 +51,9 @@ void PolicyNode::absorb_inputs() {
       if (rejected_++ % 100 == 0) std::cerr << "eco-policy: refused SPaT: " << *why << "\n";
       continue;
     }
-    auto& held = latest_spat_[frame.intersection_id];
-    if (frame.tick >= held.tick || held.intersection_id.empty()) held = std::move(frame);
+    auto& held = recent_spat_[frame.intersection_id];
+    held[frame.tick] = std::move(frame);
+    while (held.size() > 16) held.erase(held.begin());
   }
   for (const auto& m : perception_.take()) {
     if (!filter_.serves(m.vehicle_id())) continue;
@@ -66,6 +67,15 @@ void PolicyNode::absorb_inputs() {
 }
 
 void PolicyNode::serve_tick(const eco_msgs::sim::Clock& clock) {
+  if (clock.episode_id() != episode_id_) {
+    // A new episode: what is held belongs to the old one, except inputs of this episode's first
+    // ticks that may have arrived before its clock. Keep only those no newer than this tick.
+    episode_id_ = clock.episode_id();
+    for (auto& [id, frames] : recent_spat_) {
+      std::erase_if(frames, [&](const auto& f) { return f.first > clock.tick(); });
+    }
+    std::erase_if(latest_perception_, [&](const auto& p) { return p.second.first > clock.tick(); });
+  }
   const std::uint64_t tick = clock.tick();
   std::vector<std::string> served;
   for (const auto& id : clock.avs()) {
@@ -81,9 +91,10 @@ void PolicyNode::serve_tick(const eco_msgs::sim::Clock& clock) {
       const auto p = latest_perception_.find(id);
       if (p == latest_perception_.end() || p->second.first != tick) return false;
       const auto& intersection = p->second.second.intersection_id;
-      const auto s = latest_spat_.find(intersection);
-      if (!intersection.empty() && (s == latest_spat_.end() || s->second.tick != tick))
+      const auto s = recent_spat_.find(intersection);
+      if (!intersection.empty() && (s == recent_spat_.end() || !s->second.contains(tick))) {
         return false;
+      }
     }
     return true;
   };
@@ -96,12 +107,15 @@ void PolicyNode::serve_tick(const eco_msgs::sim::Clock& clock) {
     const auto p = latest_perception_.find(id);
     if (p == latest_perception_.end() || p->second.first != tick) continue;  // no perception
     sumo::LocalPerception local = p->second.second;
-    const auto s = latest_spat_.find(local.intersection_id);
-    if (s != latest_spat_.end()) {
-      if (s->second.tick != tick) ++stale_spat_;
+    const auto s = recent_spat_.find(local.intersection_id);
+    if (s != recent_spat_.end() && !s->second.empty()) {
+      // This tick's SPaT, else the newest held (SPaT is a best-effort broadcast).
+      const auto exact = s->second.find(tick);
+      const spat::SpatFrame& frame =
+          exact != s->second.end() ? exact->second : s->second.rbegin()->second;
+      if (exact == s->second.end()) ++stale_spat_;
       try {
-        local.perception.signal =
-            spat::decode_timing(s->second, local.signal_group, clock.time_s());
+        local.perception.signal = spat::decode_timing(frame, local.signal_group, clock.time_s());
       } catch (const std::out_of_range&) {
         // No such signal group in that SPaT: drive without it (the nominal falls back to IDM).
       }
@@ -117,6 +131,8 @@ void PolicyNode::serve_tick(const eco_msgs::sim::Clock& clock) {
     c.policy(policy_->name());
     c.policy_version(0);
     commands_.write(c);
+    ++commands_sent_;
+    vehicles_served_.insert(id);
   }
 }
 
@@ -130,6 +146,8 @@ void PolicyNode::run(const std::filesystem::path& health_file) {
     }
     for (const auto& clock : clock_.take()) serve_tick(clock);
   }
+  std::cerr << "eco-policy: sent " << commands_sent_ << " commands to " << vehicles_served_.size()
+            << " AVs; " << stale_spat_ << " with stale SPaT, " << rejected_ << " inputs refused\n";
 }
 
 }  // namespace eco::policy_service

@@ -53,10 +53,15 @@ class PolicyNode {
   dds::Reader<eco_msgs::v2x::Spat, eco_msgs::v2x::SpatPubSubType> spat_;
   dds::Writer<eco_msgs::control::ActuationCommand, eco_msgs::control::ActuationCommandPubSubType>
       commands_;
-  std::map<std::string, spat::SpatFrame> latest_spat_;  // per intersection
+  // Recent SPaT per intersection by tick, and the newest perception per vehicle. Ticks restart
+  // with every episode, so both are cleared when the clock's episode changes.
+  std::map<std::string, std::map<std::uint64_t, spat::SpatFrame>> recent_spat_;
   std::map<std::string, std::pair<std::uint64_t, sumo::LocalPerception>> latest_perception_;
+  std::string episode_id_;
   long rejected_ = 0;
   long stale_spat_ = 0;
+  long commands_sent_ = 0;
+  std::set<std::string> vehicles_served_;
 };
 
 }  // namespace eco::policy_service

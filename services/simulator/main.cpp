@@ -27,7 +27,10 @@ struct Request {
   std::string method_label = "dds";
   std::string profiles;
   std::string health_file;
+  std::string evaluation;
+  std::string av_type;
   int domain = -1;
+  int policies = 1;
   int seed = 0;
   double realtime = 0.0;
 };
@@ -55,6 +58,9 @@ int run(const Request& r) {
   auto config = eco::simulator::load_simulator_config(r.config);
   if (!r.profiles.empty()) config.dds.profiles = r.profiles;
   if (r.domain >= 0) config.dds.domain = r.domain;
+  if (!r.av_type.empty()) config.av_type = r.av_type;
+  config.expected_policies = r.policies;
+  if (!r.evaluation.empty()) config.evaluation = eco::eval::load_eval_config(r.evaluation);
   config.realtime_factor = r.realtime;
   const auto entry = resolve(r);
   const auto& timing = config.evaluation.timing;
@@ -142,6 +148,12 @@ int main(int argc, char** argv) {
   app.add_option("--profiles", r.profiles, "Fast DDS XML profiles (overrides the config)");
   app.add_option("--domain", r.domain, "DDS domain (overrides the config)")
       ->check(CLI::Range(0, 232));
+  app.add_option("--policies", r.policies,
+                 "Policy processes to wait for (up to wait_for_policy_s) before the first tick")
+      ->check(CLI::Range(0, 10000));
+  app.add_option("--av-type", r.av_type, "SUMO vehicle type of the AVs (default: av)");
+  app.add_option("--evaluation", r.evaluation, "Evaluation config (overrides the config's)")
+      ->check(CLI::ExistingFile);
   app.add_option("--health-file", r.health_file, "Rewritten every second while healthy");
   CLI11_PARSE(app, argc, argv);
   if (r.catalog.empty() == r.net.empty() || (!r.catalog.empty() && r.scenario.empty()) ||

@@ -29,6 +29,7 @@ SimulatorConfig load_simulator_config(const std::filesystem::path& file) {
   c.max_accel_m_s2 = root.number_or("max_accel_m_s2", {0.1, 20}, c.max_accel_m_s2);
   c.max_decel_m_s2 = root.number_or("max_decel_m_s2", {0.1, 20}, c.max_decel_m_s2);
   c.wait_for_policy_s = root.number_or("wait_for_policy_s", {0, 3600}, c.wait_for_policy_s);
+  c.av_type = root.text_or("av_type", c.av_type);
   root.reject_unknown_keys();
   return c;
 }
@@ -37,7 +38,7 @@ DdsLockstep::DdsLockstep(const SimulatorConfig& config, dds::Participant& partic
                          std::string episode_id)
     : config_(config),
       episode_id_(std::move(episode_id)),
-      fleet_(scenario::kAvType, config.evaluation.timing.step_s),
+      fleet_(config.av_type, config.evaluation.timing.step_s),
       signals_(participant, dds::topics::kSignalController),
       perception_(participant, dds::topics::kPerception),
       states_(participant, dds::topics::kVehicleState),
@@ -51,7 +52,8 @@ DdsLockstep::DdsLockstep(const SimulatorConfig& config, dds::Participant& partic
 void DdsLockstep::wait_for_policy() {
   const auto until =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(config_.wait_for_policy_s);
-  while (commands_.matched() == 0 && std::chrono::steady_clock::now() < until) {
+  const auto expected = static_cast<std::size_t>(std::max(config_.expected_policies, 0));
+  while (commands_.matched() < expected && std::chrono::steady_clock::now() < until) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 }
@@ -66,7 +68,7 @@ void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, do
     s.tick(tick_);
     s.time_s(now);
     s.vehicle_type(Vehicle::getTypeID(id));
-    s.is_av(s.vehicle_type() == scenario::kAvType);
+    s.is_av(s.vehicle_type() == config_.av_type);
     s.lane_id(Vehicle::getLaneID(id));
     s.lane_position_m(Vehicle::getLanePosition(id));
     s.speed_m_s(Vehicle::getSpeed(id));
@@ -120,6 +122,25 @@ std::map<std::string, eco_msgs::control::ActuationCommand> DdsLockstep::collect_
   return valid;
 }
 
+// Says when AVs start falling back and when commands resume, with the wall clock, so that a lost
+// or recovered policy shows in the log with its timing.
+void DdsLockstep::report_fallback(std::size_t fell_back, std::size_t avs) {
+  const auto wall_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                           std::chrono::system_clock::now().time_since_epoch())
+                           .count();
+  if (fell_back > 0 && !falling_back_) {
+    falling_back_ = true;
+    fallback_since_ = tick_;
+    std::cerr << "eco-simulator: tick " << tick_ << " wall_ms " << wall_ms << ": " << fell_back
+              << " of " << avs << " AVs without a valid command, falling back to "
+              << config_.fallback << "\n";
+  } else if (fell_back == 0 && avs > 0 && falling_back_) {
+    falling_back_ = false;
+    std::cerr << "eco-simulator: tick " << tick_ << " wall_ms " << wall_ms
+              << ": commands resumed after " << (tick_ - fallback_since_) << " ticks\n";
+  }
+}
+
 void DdsLockstep::before_step(double /*time_s*/) {
   if (!lights_loaded_) {
     lights_.load();
@@ -131,6 +152,7 @@ void DdsLockstep::before_step(double /*time_s*/) {
   publish_tick(avs, now);
   const auto commands = avs.empty() ? decltype(collect_commands(avs)){} : collect_commands(avs);
   std::optional<std::map<std::string, spat::SpatFrame>> spat;  // for the nominal fallback only
+  std::size_t fell_back = 0;
   for (auto& a : avs) {
     const auto c = commands.find(a.vehicle_id);
     if (c != commands.end()) {
@@ -141,6 +163,7 @@ void DdsLockstep::before_step(double /*time_s*/) {
       continue;
     }
     ++counts_.missed;
+    ++fell_back;
     std::optional<double> accel;
     if (fallback_) {
       if (!spat) spat = lights_.spat(tick_);
@@ -151,6 +174,7 @@ void DdsLockstep::before_step(double /*time_s*/) {
     }
     fleet_.apply(a.vehicle_id, a.perception.speed_m_s, accel);
   }
+  report_fallback(fell_back, avs.size());
   ++tick_;
   if (config_.realtime_factor > 0.0) {
     static const auto start = std::chrono::steady_clock::now();

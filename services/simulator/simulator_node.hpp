@@ -31,6 +31,8 @@ struct SimulatorConfig {
   double max_decel_m_s2 = 4.5;
   double wait_for_policy_s = 10.0;
   double realtime_factor = 0.0;  // 0: as fast as possible
+  std::string av_type = "av";    // vehicles of this SUMO type are the AVs
+  int expected_policies = 1;     // policy processes to wait for before the first tick
 };
 
 SimulatorConfig load_simulator_config(const std::filesystem::path& file);
@@ -52,6 +54,7 @@ class DdsLockstep final : public sumo::AvController {
 
  private:
   void publish_tick(const std::vector<sumo::LocalPerception>& avs, double now);
+  void report_fallback(std::size_t fell_back, std::size_t avs);
   std::map<std::string, eco_msgs::control::ActuationCommand> collect_commands(
       const std::vector<sumo::LocalPerception>& avs);
 
@@ -63,6 +66,8 @@ class DdsLockstep final : public sumo::AvController {
   std::unique_ptr<control::Policy> fallback_;
   std::uint64_t tick_ = 0;
   LockstepCounts counts_;
+  bool falling_back_ = false;
+  std::uint64_t fallback_since_ = 0;
   dds::Writer<eco_msgs::sim::SignalController, eco_msgs::sim::SignalControllerPubSubType> signals_;
   dds::Writer<eco_msgs::v2x::Perception, eco_msgs::v2x::PerceptionPubSubType> perception_;
   dds::Writer<eco_msgs::v2x::VehicleState, eco_msgs::v2x::VehicleStatePubSubType> states_;

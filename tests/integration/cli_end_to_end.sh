@@ -47,15 +47,15 @@ PY
 # Same seed, same results (the wall-time column aside), whatever the worker count.
 "$eval_" --catalog "$work/a/catalog.csv" --method idm --jobs 1 --config "$config" \
   --out "$work/r2.csv" --quiet >/dev/null
-cut -d, -f1-26 "$work/r1.csv" > "$work/r1.cut"
-cut -d, -f1-26 "$work/r2.csv" > "$work/r2.cut"
+cut -d, -f1-27 "$work/r1.csv" > "$work/r1.cut"
+cut -d, -f1-27 "$work/r2.csv" > "$work/r2.cut"
 diff "$work/r1.cut" "$work/r2.cut" || fail "evaluation is not deterministic"
 
 # Another seed and a filter.
 "$eval_" --catalog "$work/a/catalog.csv" --method idm --seeds 2 --filter "approach_id=a0001" \
   --config "$config" --out "$work/r3.csv" --quiet >/dev/null
 [ "$(tail -n +2 "$work/r3.csv" | wc -l)" -eq 2 ] || fail "seeds x filter rows"
-[ "$(cut -d, -f1-26 "$work/r3.csv" | sed -n 2p)" = "$(sed -n 2p "$work/r1.cut")" ] || fail "seed 0 differs"
+[ "$(cut -d, -f1-27 "$work/r3.csv" | sed -n 2p)" = "$(sed -n 2p "$work/r1.cut")" ] || fail "seed 0 differs"
 [ "$(cut -d, -f15 "$work/r3.csv" | sed -n 2p)" != "$(cut -d, -f15 "$work/r3.csv" | sed -n 3p)" ] || fail "seed 1 equals seed 0"
 
 # Bad input: clear error, non-zero exit, nothing half-written.

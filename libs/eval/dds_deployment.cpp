@@ -1,0 +1,91 @@
+#include "eval/dds_deployment.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <stdexcept>
+
+#include "common/csv.hpp"
+#include "common/process.hpp"
+#include "eval/result_row.hpp"
+
+extern char** environ;
+
+namespace eco::eval {
+namespace {
+
+int spawn(const std::vector<std::string>& argv, const std::filesystem::path& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = -1;
+  const int rc = ::posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
+  return pid;
+}
+
+}  // namespace
+
+DdsDeployment::DdsDeployment(DdsDeploymentOptions options) : options_(std::move(options)) {
+  std::string pattern = (std::filesystem::temp_directory_path() / "eco-eval-dds-XXXXXX").string();
+  if (::mkdtemp(pattern.data()) == nullptr)
+    throw std::runtime_error("cannot create a temporary folder");
+  scratch_ = pattern;
+  const std::string domain = std::to_string(options_.domain);
+  const auto services = options_.configs_dir / "services";
+  services_.push_back(spawn({executable("eco-spat").string(), "--config",
+                             (services / "spat.yaml").string(), "--domain", domain},
+                            scratch_ / "spat.log"));
+  services_.push_back(
+      spawn({executable("eco-policy").string(), "--config", (services / "policy.yaml").string(),
+             "--evaluation", options_.eval_config.string(), "--method", options_.method, "--domain",
+             domain},
+            scratch_ / "policy.log"));
+}
+
+DdsDeployment::~DdsDeployment() {
+  for (int pid : services_) ::kill(pid, SIGTERM);
+  for (int pid : services_) ::waitpid(pid, nullptr, 0);
+  std::error_code ignored;
+  std::filesystem::remove_all(scratch_, ignored);
+}
+
+std::filesystem::path DdsDeployment::executable(const std::string& name) const {
+  // The build tree keeps services/<name without eco->/<name>; an installation keeps them together.
+  const auto in_build = options_.services_dir / name.substr(4) / name;
+  if (std::filesystem::exists(in_build)) return in_build;
+  const auto side_by_side = options_.services_dir / name;
+  if (std::filesystem::exists(side_by_side)) return side_by_side;
+  throw std::runtime_error("cannot find " + name + " near " + options_.services_dir.string());
+}
+
+std::string DdsDeployment::run(const scenario::ScenarioEntry& entry, int seed) {
+  const auto out = scratch_ / "row.csv";
+  std::filesystem::remove(out);
+  const ProcessResult r = run_process(
+      {executable("eco-simulator").string(), "--config",
+       (options_.configs_dir / "services" / "simulator.yaml").string(), "--evaluation",
+       options_.eval_config.string(), "--catalog", options_.catalog.string(), "--scenario",
+       entry.scenario_id, "--seed", std::to_string(seed), "--domain",
+       std::to_string(options_.domain), "--method-label", options_.method, "--out", out.string()});
+  if (r.exit_code != 0 || !std::filesystem::exists(out)) {
+    throw std::runtime_error(entry.scenario_id + ": eco-simulator failed (exit " +
+                             std::to_string(r.exit_code) + "): " + r.output);
+  }
+  const csv::Table t = csv::read_file(out);
+  std::vector<std::string> fields;
+  for (const auto& column : result_columns()) fields.push_back(t.cell(0, column));
+  return csv::join_row(fields);
+}
+
+}  // namespace eco::eval

@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# The DDS deployment with real processes on loopback: eco-simulator, eco-spat and eco-policy.
+#   1. equivalence with the in-process evaluation,  2. a policy killed and restarted mid-episode,
+#   3. per-vehicle and pooled policies serving disjoint AVs,  5. a SUMO example network with
+#   several traffic lights,  6. bad input.
+set -euo pipefail
+bin="$1"
+src="$(cd "$2" && pwd)"
+work="$(mktemp -d)"
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; for f in "$work"/*.log; do echo "== $f"; tail -5 "$f"; done >&2; exit 1; }
+
+svc="$bin/services"
+sim="$svc/simulator/eco-simulator"
+short="$src/tests/integration/data/short.yaml"
+domain=$((140 + $$ % 60))   # a domain of its own: parallel tests must not hear each other
+
+"$svc/scenarios/eco-scenarios" generate --suite "$src/tests/integration/data/tiny.yaml" --out "$work/suite" --quiet >/dev/null
+catalog="$work/suite/catalog.csv"
+
+start_spat() { "$svc/spat/eco-spat" --config "$src/configs/services/spat.yaml" --domain "$domain" >>"$work/spat.log" 2>&1 & pids+=($!); }
+start_policy() {  # log-name args...
+  local log="$1"; shift
+  "$svc/policy/eco-policy" --config "$src/configs/services/policy.yaml" --evaluation "$short" --domain "$domain" "$@" >>"$work/$log.log" 2>&1 &
+  pids+=($!); last_pid=$!
+}
+column() {  # file name -> value of that column in the first row
+  python3 -c "import csv,sys; print(next(csv.DictReader(open(sys.argv[1])))[sys.argv[2]])" "$1" "$2"
+}
+
+echo "== 1. equivalence: --transport dds equals the in-process evaluation"
+"$svc/eval/eco-eval" --catalog "$catalog" --method nominal --config "$short" --out "$work/in.csv" --quiet --jobs 2 >/dev/null
+"$svc/eval/eco-eval" --catalog "$catalog" --method nominal --config "$short" --out "$work/dds.csv" --quiet --transport dds >/dev/null
+python3 - "$work/in.csv" "$work/dds.csv" <<'PY' || fail "in-process and DDS results differ"
+import csv, sys
+a = list(csv.DictReader(open(sys.argv[1])))
+b = list(csv.DictReader(open(sys.argv[2])))
+assert len(a) == len(b) == 3, (len(a), len(b))
+for x, y in zip(a, b):
+    for k in x:
+        if k == "wall_s":
+            continue
+        if k in ("co2_g_per_veh", "sumo_co2_g_per_veh"):
+            assert abs(float(x[k]) - float(y[k])) <= 1e-9 * abs(float(x[k])), (k, x[k], y[k])
+        else:
+            assert x[k] == y[k], (x["scenario_id"], k, x[k], y[k])
+    print(x["scenario_id"], "co2", x["co2_g_per_veh"], "trajectory", x["trajectory_digest"], "identical")
+PY
+
+echo "== 2. a policy killed with SIGKILL mid-episode, then restarted"
+start_spat
+start_policy policy
+policy_pid=$last_pid
+"$sim" --config "$src/configs/services/simulator.yaml" --evaluation "$short" --catalog "$catalog" \
+  --scenario a0001-p20 --domain "$domain" --out "$work/failover.csv" --method-label nominal \
+  --realtime 40 >"$work/sim.log" 2>&1 &   # paced: 325 simulated seconds in about 8 s
+sim_pid=$!
+sleep 2
+kill -9 "$policy_pid"
+sleep 1.5
+start_policy policy2
+restart_ms=$(date +%s%3N)
+wait "$sim_pid" || fail "the simulator did not finish the episode"
+missed=$(column "$work/failover.csv" commands_missed)
+applied=$(column "$work/failover.csv" commands_applied)
+[ "$missed" -gt 0 ] || fail "no command was missed while the policy was dead"
+[ "$applied" -gt 0 ] || fail "no command was applied"
+grep -q "falling back to idm" "$work/sim.log" || fail "the fallback was not reported"
+resumed_ms=$(grep "commands resumed" "$work/sim.log" | tail -1 | sed 's/.*wall_ms \([0-9]*\).*/\1/')
+[ -n "$resumed_ms" ] || fail "commands never resumed after the restart"
+echo "missed $missed, applied $applied; commands resumed $((resumed_ms - restart_ms)) ms after the restart"
+[ $((resumed_ms - restart_ms)) -lt 5000 ] || fail "the restarted policy took over too late"
+kill "${pids[@]}" 2>/dev/null || true; wait 2>/dev/null || true; pids=()
+
+echo "== 3. three on-board policies and one pooled policy serve disjoint AVs"
+routes="$work/suite/a0001/p20/routes.rou.xml"
+# AVs that arrive after the 25 s warm-up, when control starts.
+mapfile -t avs < <(python3 -c "
+import re, sys
+for vid, depart in re.findall(r'id=\"(W[^\"]*)\" type=\"av\" route=\"[^\"]*\" depart=\"([0-9.]+)\"', open(sys.argv[1]).read()):
+    if float(depart) > 30: print(vid)" "$routes" | head -3)
+[ "${#avs[@]}" -eq 3 ] || fail "the scenario has fewer than 3 AVs"
+start_spat
+exclude=()
+for i in 0 1 2; do
+  start_policy "obu$i" --vehicle "${avs[$i]}"
+  exclude+=(--exclude "${avs[$i]}")
+done
+start_policy pooled "${exclude[@]}"
+"$sim" --config "$src/configs/services/simulator.yaml" --evaluation "$short" --catalog "$catalog" \
+  --scenario a0001-p20 --domain "$domain" --out "$work/disjoint.csv" --policies 4 >"$work/sim3.log" 2>&1 || fail "simulator failed"
+kill "${pids[@]}" 2>/dev/null || true; wait 2>/dev/null || true; pids=()
+[ "$(column "$work/disjoint.csv" commands_duplicated)" -eq 0 ] || fail "an AV was commanded twice"
+[ "$(column "$work/disjoint.csv" commands_missed)" -eq 0 ] || fail "an AV was left without a command"
+for i in 0 1 2; do
+  grep -q "to 1 AVs" "$work/obu$i.log" || fail "on-board policy $i did not serve its AV"
+done
+grep "eco-policy: sent" "$work"/obu*.log "$work/pooled.log"
+
+echo "== 5. a SUMO example network with several traffic lights, nominal controller"
+grid=/usr/share/sumo/tools/game/grid6
+start_spat
+start_policy policy5
+"$sim" --config "$src/configs/services/simulator.yaml" --evaluation "$short" --net "$grid/grid6.net.xml" \
+  --routes "$grid/grid6.rou.xml" --av-type DEFAULT_VEHTYPE --domain "$domain" --out "$work/grid.csv" >"$work/sim5.log" 2>&1 \
+  || fail "the example network did not run"
+kill "${pids[@]}" 2>/dev/null || true; wait 2>/dev/null || true; pids=()
+[ "$(column "$work/grid.csv" collisions)" -eq 0 ] || fail "collisions on the example network"
+[ "$(column "$work/grid.csv" commands_applied)" -gt 1000 ] || fail "the AVs were not controlled"
+echo "grid6: $(column "$work/grid.csv" vehicles_counted) trips, $(column "$work/grid.csv" commands_applied) commands, 0 collisions"
+
+echo "== 6. bad input: clear errors, non-zero exit"
+expect_error() {  # expected-text command...
+  local want="$1"; shift
+  set +e; "$@" >"$work/err.log" 2>&1; local rc=$?; set -e
+  [ "$rc" -ne 0 ] || fail "exit 0 for: $*"
+  grep -q -- "$want" "$work/err.log" || { cat "$work/err.log"; fail "message lacks '$want'"; }
+}
+expect_error "scenario 'a9999-p20' is not in" "$sim" --config "$src/configs/services/simulator.yaml" --catalog "$catalog" --scenario a9999-p20 --domain "$domain"
+echo "<net>" > "$work/broken.net.xml"
+expect_error "SUMO could not load" "$sim" --config "$src/configs/services/simulator.yaml" --net "$work/broken.net.xml" --routes "$routes" --domain "$domain" --evaluation "$short"
+expect_error "cannot be read" "$sim" --config "$src/configs/services/simulator.yaml" --net "$work/missing.net.xml" --routes "$routes" --domain "$domain"
+printf 'deadline_ms: [1,\n' > "$work/bad.yaml"
+expect_error "bad.yaml:" "$sim" --config "$work/bad.yaml" --catalog "$catalog" --scenario a0001-p20
+printf 'dds: {profiles: %s}\nmethod: nominal\nspat_wiat_ms: 3\n' "$src/configs/dds/loopback.xml" > "$work/badpolicy.yaml"
+expect_error "unknown key 'spat_wiat_ms'" "$svc/policy/eco-policy" --config "$work/badpolicy.yaml"
+printf 'dds: {profiles: %s}\nimpairments:\n  drop_probability: 2\n' "$src/configs/dds/loopback.xml" > "$work/badspat.yaml"
+expect_error "impairments.drop_probability" "$svc/spat/eco-spat" --config "$work/badspat.yaml"
+echo "dds deployment: all checks passed"
