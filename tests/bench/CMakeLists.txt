@@ -3,3 +3,6 @@ find_package(benchmark REQUIRED)
 
 add_executable(emissions_bench emissions_bench.cpp)
 target_link_libraries(emissions_bench PRIVATE eco_emissions benchmark::benchmark)
+
+add_executable(lockstep_bench lockstep_bench.cpp)
+target_link_libraries(lockstep_bench PRIVATE eco_v2x eco_dds)
