@@ -2,8 +2,11 @@
 # One entry point for setting up, building, running and testing the project on Debian bookworm.
 #   deploy/eco.sh install   Debian packages the project needs (apt-get; as root or with sudo)
 #   deploy/eco.sh build     configure and build with CMake preset $ECO_PRESET (default release)
-#   deploy/eco.sh run       install + build, then the main job: generate the default suite and
-#                           evaluate the IDM baseline on it, printing the table
+#   deploy/eco.sh run       install + build, then the main job: the V2X deployment (simulator,
+#                           SPaT, nominal policy, emission monitor over DDS) on the default
+#                           scenario at 20 % AV penetration, with the live emission summary
+#   deploy/eco.sh eval      install + build, then IDM and the nominal controller evaluated on the
+#                           default suite, printing their tables
 #   deploy/eco.sh test      install + build, then every test (ctest)
 #   deploy/eco.sh bench     install + build, then the benchmarks (full suite: slow)
 set -euo pipefail
@@ -42,12 +45,24 @@ build() {
   cmake --build "$build" -j "$jobs"
 }
 
-run() {
-  local out="${ECO_OUT:-$root/out}"
+smoke_suite() {
   "$build/services/scenarios/eco-scenarios" generate --suite "$root/configs/scenarios/smoke.yaml" \
-    --out "$out/scenarios/smoke" --jobs "$jobs"
-  "$build/services/eval/eco-eval" --catalog "$out/scenarios/smoke/catalog.csv" --method idm \
-    --jobs "$jobs" --out "$out/results/smoke-idm.csv"
+    --out "$root/out/scenarios/smoke" --jobs "$jobs" --quiet
+}
+
+run() {
+  smoke_suite
+  # Paced (ECO_REALTIME times real time) so the live summary can be followed; 0 runs flat out.
+  ECO_BUILD_DIR="build/$preset" "$build/services/launch/eco-launch" --file "$root/deploy/compose.yaml" \
+    up --exit-with simulator --set "simulator.realtime=${ECO_REALTIME:-10}"
+}
+
+evaluate() {
+  smoke_suite
+  for method in idm nominal; do
+    "$build/services/eval/eco-eval" --catalog "$root/out/scenarios/smoke/catalog.csv" \
+      --method "$method" --jobs "$jobs" --out "$root/out/results/smoke-$method.csv" --quiet
+  done
 }
 
 test_all() {
@@ -56,13 +71,15 @@ test_all() {
 
 bench() {
   "$root/tests/bench/eval_baseline_bench.sh" "$build" "${ECO_BENCH_SUITE:-$root/configs/scenarios/paper.yaml}"
+  "$root/tests/bench/deployment_bench.sh" "$build"
 }
 
 case "${1:-}" in
   install) install ;;
   build) build ;;
   run) install; build; run ;;
+  eval) install; build; evaluate ;;
   test) install; build; test_all ;;
   bench) install; build; bench ;;
-  *) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+  *) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
 esac

@@ -35,10 +35,11 @@
     <data_writer profile_name="eco/v2x/spat">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>20000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>4</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -51,10 +52,11 @@
     <data_reader profile_name="eco/v2x/spat">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>20000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>4</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -67,10 +69,11 @@
     <data_writer profile_name="eco/v2x/map">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>5000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -83,10 +86,11 @@
     <data_reader profile_name="eco/v2x/map">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>5000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -95,15 +99,17 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
-    <!-- eco/v2x/vehicle_state: the emission monitor integrates every tick -->
+    <!-- eco/v2x/vehicle_state: the emission monitor integrates every tick; a deep history lets it
+         catch up when the simulator runs flat out -->
     <data_writer profile_name="eco/v2x/vehicle_state">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples>320000</max_samples>
+          <max_instances>5000</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -111,15 +117,17 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
-    <!-- eco/v2x/vehicle_state: the emission monitor integrates every tick -->
+    <!-- eco/v2x/vehicle_state: the emission monitor integrates every tick; a deep history lets it
+         catch up when the simulator runs flat out -->
     <data_reader profile_name="eco/v2x/vehicle_state">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples>320000</max_samples>
+          <max_instances>5000</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -131,10 +139,11 @@
     <data_writer profile_name="eco/v2x/perception">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>10000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -147,10 +156,11 @@
     <data_reader profile_name="eco/v2x/perception">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>10000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -163,10 +173,11 @@
     <data_writer profile_name="eco/control/command">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>10000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -179,10 +190,11 @@
     <data_reader profile_name="eco/control/command">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>10000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -194,12 +206,13 @@
     <!-- eco/sim/clock: closes each tick -->
     <data_writer profile_name="eco/sim/clock">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples>320000</max_samples>
+          <max_instances>5000</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -210,12 +223,13 @@
     <!-- eco/sim/clock: closes each tick -->
     <data_reader profile_name="eco/sim/clock">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples>320000</max_samples>
+          <max_instances>5000</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -227,10 +241,11 @@
     <data_writer profile_name="eco/sim/signal_controller">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>10000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -243,10 +258,11 @@
     <data_reader profile_name="eco/sim/signal_controller">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>10000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -259,10 +275,11 @@
     <data_writer profile_name="eco/sim/episode">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>40000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>8</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -275,10 +292,11 @@
     <data_reader profile_name="eco/sim/episode">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>40000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>8</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -291,10 +309,11 @@
     <data_writer profile_name="eco/fleet/emission_report">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>80000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>16</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -307,10 +326,11 @@
     <data_reader profile_name="eco/fleet/emission_report">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>80000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>16</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -323,10 +343,11 @@
     <data_writer profile_name="eco/fleet/trip">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>320000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>64</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -339,10 +360,11 @@
     <data_reader profile_name="eco/fleet/trip">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>320000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>64</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>

@@ -23,10 +23,11 @@
     <data_writer profile_name="eco/v2x/spat">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>20000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>4</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -39,10 +40,11 @@
     <data_reader profile_name="eco/v2x/spat">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>20000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>4</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -55,10 +57,11 @@
     <data_writer profile_name="eco/v2x/map">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>5000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -71,10 +74,11 @@
     <data_reader profile_name="eco/v2x/map">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>5000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -83,15 +87,17 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
-    <!-- eco/v2x/vehicle_state: the emission monitor integrates every tick -->
+    <!-- eco/v2x/vehicle_state: the emission monitor integrates every tick; a deep history lets it
+         catch up when the simulator runs flat out -->
     <data_writer profile_name="eco/v2x/vehicle_state">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples>320000</max_samples>
+          <max_instances>5000</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -99,15 +105,17 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
-    <!-- eco/v2x/vehicle_state: the emission monitor integrates every tick -->
+    <!-- eco/v2x/vehicle_state: the emission monitor integrates every tick; a deep history lets it
+         catch up when the simulator runs flat out -->
     <data_reader profile_name="eco/v2x/vehicle_state">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples>320000</max_samples>
+          <max_instances>5000</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -119,10 +127,11 @@
     <data_writer profile_name="eco/v2x/perception">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>10000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -135,10 +144,11 @@
     <data_reader profile_name="eco/v2x/perception">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>10000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -151,10 +161,11 @@
     <data_writer profile_name="eco/control/command">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>10000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -167,10 +178,11 @@
     <data_reader profile_name="eco/control/command">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>10000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -182,12 +194,13 @@
     <!-- eco/sim/clock: closes each tick -->
     <data_writer profile_name="eco/sim/clock">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples>320000</max_samples>
+          <max_instances>5000</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -198,12 +211,13 @@
     <!-- eco/sim/clock: closes each tick -->
     <data_reader profile_name="eco/sim/clock">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
-          <max_samples_per_instance>4</max_samples_per_instance>
+          <max_samples>320000</max_samples>
+          <max_instances>5000</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -215,10 +229,11 @@
     <data_writer profile_name="eco/sim/signal_controller">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>10000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -231,10 +246,11 @@
     <data_reader profile_name="eco/sim/signal_controller">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>10000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -247,10 +263,11 @@
     <data_writer profile_name="eco/sim/episode">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>40000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>8</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -263,10 +280,11 @@
     <data_reader profile_name="eco/sim/episode">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>40000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>8</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -279,10 +297,11 @@
     <data_writer profile_name="eco/fleet/emission_report">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>80000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>16</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -295,10 +314,11 @@
     <data_reader profile_name="eco/fleet/emission_report">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>80000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>16</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -311,10 +331,11 @@
     <data_writer profile_name="eco/fleet/trip">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>320000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>64</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -327,10 +348,11 @@
     <data_reader profile_name="eco/fleet/trip">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <!-- One instance per vehicle: Fast DDS's default of 10 instances would drop vehicles. -->
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
+             must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>200000</max_samples>
-          <max_instances>20000</max_instances>
+          <max_samples>320000</max_samples>
+          <max_instances>5000</max_instances>
           <max_samples_per_instance>64</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>

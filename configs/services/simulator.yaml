@@ -9,3 +9,7 @@ fallback: idm           # idm | nominal: what drives an AV whose command is late
 max_accel_m_s2: 2.6     # commands outside [-max_decel, max_accel] are invalid
 max_decel_m_s2: 4.5
 wait_for_policy_s: 10   # at start, wait this long for a policy to subscribe (0: do not wait)
+realtime_factor: 0      # pace to this many times real time for watching (0: as fast as possible)
+scenario:               # what runs when the command line names no scenario: the README's demo
+  catalog: ../../out/scenarios/smoke/catalog.csv
+  id: a0001-p20         # 20 % AV penetration

@@ -18,6 +18,10 @@ extern char** environ;
 namespace eco::eval {
 namespace {
 
+// An evaluation waits as long as it takes for every command and SPaT: it measures the policy,
+// not the machine's load. (A live deployment keeps its short deadlines and falls back instead.)
+constexpr int kPatienceMs = 30000;
+
 int spawn(const std::vector<std::string>& argv, const std::filesystem::path& log) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -72,17 +76,22 @@ std::filesystem::path DdsDeployment::executable(const std::string& name) const {
 std::string DdsDeployment::run(const scenario::ScenarioEntry& entry, int seed) {
   const auto out = scratch_ / "row.csv";
   std::filesystem::remove(out);
-  const ProcessResult r = run_process(
-      {executable("eco-simulator").string(), "--config",
-       (options_.configs_dir / "services" / "simulator.yaml").string(), "--evaluation",
-       options_.eval_config.string(), "--catalog", options_.catalog.string(), "--scenario",
-       entry.scenario_id, "--seed", std::to_string(seed), "--domain",
-       std::to_string(options_.domain), "--method-label", options_.method, "--out", out.string()});
+  const ProcessResult r =
+      run_process({executable("eco-simulator").string(), "--config",
+                   (options_.configs_dir / "services" / "simulator.yaml").string(), "--evaluation",
+                   options_.eval_config.string(), "--catalog", options_.catalog.string(),
+                   "--scenario", entry.scenario_id, "--seed", std::to_string(seed), "--domain",
+                   std::to_string(options_.domain), "--method-label", options_.method,
+                   "--deadline-ms", std::to_string(kPatienceMs), "--out", out.string()});
   if (r.exit_code != 0 || !std::filesystem::exists(out)) {
     throw std::runtime_error(entry.scenario_id + ": eco-simulator failed (exit " +
                              std::to_string(r.exit_code) + "): " + r.output);
   }
   const csv::Table t = csv::read_file(out);
+  if (t.cell(0, "commands_missed") != "0") {
+    throw std::runtime_error(entry.scenario_id + ": " + t.cell(0, "commands_missed") +
+                             " commands missed their deadline: not the evaluated policy's run");
+  }
   std::vector<std::string> fields;
   for (const auto& column : result_columns()) fields.push_back(t.cell(0, column));
   return csv::join_row(fields);

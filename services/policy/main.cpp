@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   std::string method;
   std::string evaluation;
   int domain = -1;
+  int spat_wait_ms = -1;
   std::vector<std::string> only;
   std::vector<std::string> exclude;
   app.add_option("--config", config_file, "Service config (YAML)")
@@ -29,6 +30,9 @@ int main(int argc, char** argv) {
   app.add_option("--evaluation", evaluation,
                  "Take the nominal parameters and step of this evaluation config")
       ->check(CLI::ExistingFile);
+  app.add_option("--spat-wait-ms", spat_wait_ms,
+                 "Wait this long for a tick's SPaT before using the newest held")
+      ->check(CLI::Range(0, 600000));
   app.add_option("--health-file", health_file, "Rewritten every second while healthy");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -36,6 +40,7 @@ int main(int argc, char** argv) {
     if (!profiles.empty()) config.dds.profiles = profiles;
     if (domain >= 0) config.dds.domain = domain;
     if (!method.empty()) config.method = method;
+    if (spat_wait_ms >= 0) config.spat_wait_ms = spat_wait_ms;
     if (!evaluation.empty()) config.nominal = eco::eval::load_eval_config(evaluation).nominal;
     eco::policy_service::VehicleFilter filter{{only.begin(), only.end()},
                                               {exclude.begin(), exclude.end()}};

@@ -31,16 +31,26 @@ struct Request {
   std::string av_type;
   int domain = -1;
   int policies = 1;
+  int deadline_ms = -1;
   int seed = 0;
-  double realtime = 0.0;
+  double realtime = -1.0;  // from the config unless given
 };
 
-eco::scenario::ScenarioEntry resolve(const Request& r) {
-  if (!r.catalog.empty()) {
-    for (auto& e : eco::scenario::read_catalog(r.catalog)) {
-      if (e.scenario_id == r.scenario) return e;
+eco::scenario::ScenarioEntry resolve(const Request& r,
+                                     const eco::simulator::SimulatorConfig& config) {
+  if (r.net.empty()) {
+    const std::string catalog = r.catalog.empty() ? config.default_catalog.string() : r.catalog;
+    const std::string id = r.scenario.empty() ? config.default_scenario : r.scenario;
+    if (catalog.empty() || id.empty()) {
+      throw std::runtime_error("no scenario: give --catalog and --scenario, or --net and --routes");
     }
-    throw std::runtime_error("scenario '" + r.scenario + "' is not in " + r.catalog);
+    if (!std::filesystem::exists(catalog)) {
+      throw std::runtime_error(catalog + ": no such catalog (generate it with eco-scenarios)");
+    }
+    for (auto& e : eco::scenario::read_catalog(catalog)) {
+      if (e.scenario_id == id) return e;
+    }
+    throw std::runtime_error("scenario '" + id + "' is not in " + catalog);
   }
   eco::scenario::ScenarioEntry e;
   e.scenario_id = std::filesystem::path(r.net).stem().string();
@@ -60,9 +70,10 @@ int run(const Request& r) {
   if (r.domain >= 0) config.dds.domain = r.domain;
   if (!r.av_type.empty()) config.av_type = r.av_type;
   config.expected_policies = r.policies;
+  if (r.deadline_ms > 0) config.deadline_ms = r.deadline_ms;
   if (!r.evaluation.empty()) config.evaluation = eco::eval::load_eval_config(r.evaluation);
-  config.realtime_factor = r.realtime;
-  const auto entry = resolve(r);
+  if (r.realtime >= 0.0) config.realtime_factor = r.realtime;
+  const auto entry = resolve(r, config);
   const auto& timing = config.evaluation.timing;
   if (timing.warmup_s + timing.horizon_s > entry.demand_duration_s + 1e-9) {
     throw std::runtime_error(entry.scenario_id +
@@ -133,7 +144,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   auto* catalog = app.add_option("--catalog", r.catalog, "catalog.csv of a generated suite")
                       ->check(CLI::ExistingFile);
-  app.add_option("--scenario", r.scenario, "Scenario id in the catalog")->needs(catalog);
+  app.add_option("--scenario", r.scenario, "Scenario id in the catalog (default: the config's)");
   auto* net =
       app.add_option("--net", r.net, "A SUMO network with traffic lights")->excludes(catalog);
   app.add_option("--routes", r.routes, "Route file for --net")->needs(net);
@@ -151,14 +162,15 @@ int main(int argc, char** argv) {
   app.add_option("--policies", r.policies,
                  "Policy processes to wait for (up to wait_for_policy_s) before the first tick")
       ->check(CLI::Range(0, 10000));
+  app.add_option("--deadline-ms", r.deadline_ms, "How long a tick waits for its commands")
+      ->check(CLI::Range(1, 600000));
   app.add_option("--av-type", r.av_type, "SUMO vehicle type of the AVs (default: av)");
   app.add_option("--evaluation", r.evaluation, "Evaluation config (overrides the config's)")
       ->check(CLI::ExistingFile);
   app.add_option("--health-file", r.health_file, "Rewritten every second while healthy");
   CLI11_PARSE(app, argc, argv);
-  if (r.catalog.empty() == r.net.empty() || (!r.catalog.empty() && r.scenario.empty()) ||
-      (!r.net.empty() && r.routes.empty())) {
-    std::cerr << "eco-simulator: error: give --catalog with --scenario, or --net with --routes\n";
+  if (!r.net.empty() && r.routes.empty()) {
+    std::cerr << "eco-simulator: error: --net needs --routes\n";
     return 2;
   }
   try {

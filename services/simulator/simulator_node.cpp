@@ -30,6 +30,13 @@ SimulatorConfig load_simulator_config(const std::filesystem::path& file) {
   c.max_decel_m_s2 = root.number_or("max_decel_m_s2", {0.1, 20}, c.max_decel_m_s2);
   c.wait_for_policy_s = root.number_or("wait_for_policy_s", {0, 3600}, c.wait_for_policy_s);
   c.av_type = root.text_or("av_type", c.av_type);
+  c.realtime_factor = root.number_or("realtime_factor", {0, 1000}, c.realtime_factor);
+  const config::Section scenario = root.section_or_empty("scenario");
+  if (scenario.has("catalog")) {
+    c.default_catalog = service::config_relative(root, scenario.text("catalog"));
+  }
+  c.default_scenario = scenario.text_or("id", "");
+  scenario.reject_unknown_keys();
   root.reject_unknown_keys();
   return c;
 }

@@ -33,6 +33,9 @@ struct SimulatorConfig {
   double realtime_factor = 0.0;  // 0: as fast as possible
   std::string av_type = "av";    // vehicles of this SUMO type are the AVs
   int expected_policies = 1;     // policy processes to wait for before the first tick
+  // The scenario run when the command line names none.
+  std::filesystem::path default_catalog;
+  std::string default_scenario;
 };
 
 SimulatorConfig load_simulator_config(const std::filesystem::path& file);

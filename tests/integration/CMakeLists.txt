@@ -10,3 +10,21 @@ gtest_discover_tests(episode_test PROPERTIES LABELS integration DISCOVERY_TIMEOU
 add_test(NAME dds_deployment
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_deployment.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(dds_deployment PROPERTIES LABELS integration TIMEOUT 600)
+
+# The real eco-emission-monitor process on real DDS (loopback), fed by a test publisher.
+add_executable(emission_monitor_test emission_monitor_test.cpp)
+target_link_libraries(emission_monitor_test PRIVATE eco_fleet_monitor_node GTest::gtest_main)
+target_compile_definitions(
+  emission_monitor_test PRIVATE ECO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                ECO_NEURALMOVES_DIR="${ECO_NEURALMOVES_DIR}"
+                                ECO_MONITOR_EXE="$<TARGET_FILE:eco-emission-monitor>")
+add_dependencies(emission_monitor_test eco-emission-monitor)
+gtest_discover_tests(emission_monitor_test PROPERTIES LABELS integration TIMEOUT 60
+                     DISCOVERY_TIMEOUT 60)
+
+add_executable(launch_integration_test launch_test.cpp)
+target_link_libraries(launch_integration_test PRIVATE GTest::gtest_main)
+target_compile_definitions(launch_integration_test PRIVATE ECO_LAUNCH="$<TARGET_FILE:eco-launch>"
+                                                           ECO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(launch_integration_test eco-launch)
+gtest_discover_tests(launch_integration_test PROPERTIES LABELS integration TIMEOUT 30 DISCOVERY_TIMEOUT 60)

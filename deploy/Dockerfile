@@ -1,0 +1,65 @@
+# syntax=docker/dockerfile:1
+# The image of the eco-driving services (deploy/compose.yaml runs four containers of it).
+# UNTESTED: written on a machine without a container engine; the compose file was only checked
+# against the compose specification and by eco-launch, which reads the same file.
+#
+# Build from the repository root. The NeuralMOVES data sits beside the checkout
+# (../shared/data/neuralmoves), outside the build context, so it comes in through a named build
+# context, "shared" (BuildKit, Docker 23 or newer); the build arg NEURALMOVES_DIR is its path
+# inside that context:
+#   docker build -f deploy/Dockerfile --build-context shared=../shared \
+#     --build-arg NEURALMOVES_DIR=data/neuralmoves -t eco-mrtl:latest .
+# deploy/compose.yaml passes the same (build.additional_contexts and build.args).
+FROM debian:bookworm
+
+ARG NEURALMOVES_DIR=data/neuralmoves
+ARG ECO_PRESET=release
+
+SHELL ["/bin/bash", "-o", "pipefail", "-c"]
+ENV DEBIAN_FRONTEND=noninteractive
+
+# The layout of a checkout: the sources in /opt/eco, the shared data in /opt/shared, so the build
+# finds ../shared/data/neuralmoves as it does on a workstation and the services run from /opt/eco
+# with the same relative config paths (configs/services/*.yaml) as in the compose commands.
+WORKDIR /opt/eco
+
+# The package list lives in deploy/eco.sh only; copied alone first, so this layer is rebuilt
+# when the list changes and reused when only the sources do.
+COPY deploy/eco.sh deploy/eco.sh
+RUN deploy/eco.sh install && rm -rf /var/lib/apt/lists/*
+
+COPY --from=shared ${NEURALMOVES_DIR} /opt/shared/data/neuralmoves
+
+# Only what the build needs: a host's build/ or out/ folders must not come along (a CMake cache
+# from another path would break the configure step).
+COPY CMakeLists.txt CMakePresets.json ./
+COPY idl idl
+COPY libs libs
+COPY services services
+COPY configs configs
+COPY tests tests
+COPY deploy deploy
+
+# The release preset (tests are run by `deploy/eco.sh test` on a workstation, not in the image).
+# Every service executable goes on PATH; the build tree is dropped afterwards (the programs are
+# linked statically against the project's libraries and find configs and data by the absolute
+# /opt/eco and /opt/shared paths compiled in, or by the relative paths of their command lines).
+RUN cmake --preset "${ECO_PRESET}" -DECO_BUILD_TESTS=OFF -DECO_BUILD_BENCHMARKS=OFF \
+ && cmake --build "build/${ECO_PRESET}" -j "$(nproc)" \
+ && find "build/${ECO_PRESET}/services" -mindepth 2 -maxdepth 2 -type f -name 'eco-*' -perm -u+x \
+      -exec install -m 0755 -t /usr/local/bin {} + \
+ && rm -rf build \
+ && eco-scenarios generate --suite configs/scenarios/smoke.yaml --out out/scenarios/smoke --quiet
+
+# The default scenario of the simulator's config (configs/services/simulator.yaml) comes from the
+# smoke suite generated above.
+# Not root: a system user owning only the health-file and database folders.
+RUN useradd --system --uid 10001 --home-dir /opt/eco --shell /usr/sbin/nologin eco \
+ && mkdir -p /run/eco /var/lib/eco \
+ && chown eco:eco /run/eco /var/lib/eco
+USER eco
+
+ENV ECO_NEURALMOVES_DIR=/opt/shared/data/neuralmoves
+
+# The compose file gives each container its service's command.
+CMD ["eco-launch", "--help"]

@@ -1,0 +1,115 @@
+# The eco-driving deployment: four DDS services on one host. One description, two runners:
+#   docker compose -f deploy/compose.yaml up --build --exit-code-from simulator   (containers)
+#   eco-launch up --exit-with simulator                                           (native)
+# Docker Compose ignores the x-* keys; eco-launch reads x-native (the host's command lines, paths
+# relative to the repository) in place of the container values and ignores the container-only
+# keys (image, build, volumes, network_mode, ipc) with one note. `eco-launch config` prints the
+# native plan.
+#
+# A $ that the shell must see is written $$: Compose (and eco-launch) interpolate ${VAR} and $VAR
+# in every value, and refuse "$(".
+name: eco-mrtl
+
+# Native runs only: where the services run and find their programs.
+x-native:
+  project_dir: ..  # relative to this file: the repository
+  # The services' build folders go in front of PATH, so the native commands name the same
+  # programs as the container's (which has them installed on PATH).
+  path: ["${ECO_BUILD_DIR:-build/release}/services/*"]
+  dirs: [out/run]  # health files and the emissions database
+
+# Shared by every service (YAML merge keys).
+x-service: &service
+  image: eco-mrtl:latest
+  build:
+    context: ..
+    dockerfile: deploy/Dockerfile
+    # The NeuralMOVES data lives beside the checkout, outside the build context: a named context
+    # brings it in; NEURALMOVES_DIR is its path inside that context (see deploy/Dockerfile).
+    additional_contexts:
+      shared: ../../shared
+    args:
+      NEURALMOVES_DIR: data/neuralmoves
+  # DDS discovery over loopback and multicast needs the host's network; Fast DDS then sees one
+  # host and uses shared memory between the services, which needs the host's IPC namespace too.
+  network_mode: host
+  ipc: host
+  stop_grace_period: 10s
+
+# A health file is rewritten every second by a healthy service: healthy while it is fresh.
+x-health: &health
+  interval: 1s
+  timeout: 1s
+  retries: 5
+  start_period: 5s
+
+services:
+  emission-monitor:
+    <<: *service
+    command: [eco-emission-monitor, --config, configs/services/emission_monitor.yaml,
+              --db, /var/lib/eco/emissions.sqlite,
+              --health-file, /run/eco/emission-monitor.health]
+    volumes:
+      - emissions:/var/lib/eco
+    healthcheck:
+      <<: *health
+      test: ["CMD-SHELL", "test -n \"$$(find /run/eco/emission-monitor.health -newermt '-3 seconds' 2>/dev/null)\""]
+    restart: unless-stopped
+    x-native:
+      command: [eco-emission-monitor, --config, configs/services/emission_monitor.yaml,
+                --db, out/emissions.sqlite,
+                --health-file, out/run/emission-monitor.health]
+      healthcheck:
+        test: ["CMD-SHELL", "test -n \"$$(find out/run/emission-monitor.health -newermt '-3 seconds' 2>/dev/null)\""]
+
+  spat:
+    <<: *service
+    command: [eco-spat, --config, configs/services/spat.yaml,
+              --health-file, /run/eco/spat.health]
+    healthcheck:
+      <<: *health
+      test: ["CMD-SHELL", "test -n \"$$(find /run/eco/spat.health -newermt '-3 seconds' 2>/dev/null)\""]
+    restart: unless-stopped
+    x-native:
+      command: [eco-spat, --config, configs/services/spat.yaml,
+                --health-file, out/run/spat.health]
+      healthcheck:
+        test: ["CMD-SHELL", "test -n \"$$(find out/run/spat.health -newermt '-3 seconds' 2>/dev/null)\""]
+
+  policy:
+    <<: *service
+    command: [eco-policy, --config, configs/services/policy.yaml,
+              --health-file, /run/eco/policy.health]
+    healthcheck:
+      <<: *health
+      test: ["CMD-SHELL", "test -n \"$$(find /run/eco/policy.health -newermt '-3 seconds' 2>/dev/null)\""]
+    restart: unless-stopped
+    x-native:
+      command: [eco-policy, --config, configs/services/policy.yaml,
+                --health-file, out/run/policy.health]
+      healthcheck:
+        test: ["CMD-SHELL", "test -n \"$$(find out/run/policy.health -newermt '-3 seconds' 2>/dev/null)\""]
+
+  # Drives the run; exits 0 at its end, so on-failure restarts only a crash. Further options:
+  # natively `eco-launch --set simulator.OPTION=VALUE up`, in containers
+  # `docker compose run simulator eco-simulator --config ... --OPTION VALUE`.
+  simulator:
+    <<: *service
+    command: [eco-simulator, --config, configs/services/simulator.yaml,
+              --health-file, /run/eco/simulator.health]
+    depends_on:
+      emission-monitor: {condition: service_healthy}
+      spat: {condition: service_healthy}
+      policy: {condition: service_healthy}
+    healthcheck:
+      <<: *health
+      test: ["CMD-SHELL", "test -n \"$$(find /run/eco/simulator.health -newermt '-3 seconds' 2>/dev/null)\""]
+    restart: on-failure
+    x-native:
+      command: [eco-simulator, --config, configs/services/simulator.yaml,
+                --health-file, out/run/simulator.health]
+      healthcheck:
+        test: ["CMD-SHELL", "test -n \"$$(find out/run/simulator.health -newermt '-3 seconds' 2>/dev/null)\""]
+
+volumes:
+  emissions:

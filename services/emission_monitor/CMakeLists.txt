@@ -1,0 +1,2 @@
+add_executable(eco-emission-monitor main.cpp)
+target_link_libraries(eco-emission-monitor PRIVATE eco_fleet_monitor_node CLI11::CLI11)
