@@ -31,7 +31,9 @@
         </builtin>
       </rtps>
     </participant>
-    <!-- eco/v2x/spat: a broadcast, as over the air: newest wins -->
+    <!-- eco/v2x/spat: keep-last like a broadcast (newest wins), but reliable: a lost SPaT makes
+         a policy act on stale timing, and evaluations through the deployment must be exact.
+         Over a lossy radio link this would be BEST_EFFORT. -->
     <data_writer profile_name="eco/v2x/spat">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
@@ -44,11 +46,13 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
-    <!-- eco/v2x/spat: a broadcast, as over the air: newest wins -->
+    <!-- eco/v2x/spat: keep-last like a broadcast (newest wins), but reliable: a lost SPaT makes
+         a policy act on stale timing, and evaluations through the deployment must be exact.
+         Over a lossy radio link this would be BEST_EFFORT. -->
     <data_reader profile_name="eco/v2x/spat">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
@@ -61,7 +65,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>

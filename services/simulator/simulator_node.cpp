@@ -50,6 +50,7 @@ DdsLockstep::DdsLockstep(const SimulatorConfig& config, dds::Participant& partic
       perception_(participant, dds::topics::kPerception),
       states_(participant, dds::topics::kVehicleState),
       clock_(participant, dds::topics::kClock),
+      maps_(participant, dds::topics::kMap),
       commands_(participant, dds::topics::kCommand) {
   if (config.fallback == "nominal") {
     fallback_ = std::make_unique<control::NominalPolicy>(config.evaluation.nominal);
@@ -62,6 +63,33 @@ void DdsLockstep::wait_for_policy() {
   const auto expected = static_cast<std::size_t>(std::max(config_.expected_policies, 0));
   while (commands_.matched() < expected && std::chrono::steady_clock::now() < until) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+// MAP: every signal-controlled lane with its length, speed limit and signal groups, once per
+// episode (transient-local, so a late joiner still gets it).
+void DdsLockstep::publish_maps() {
+  using libsumo::TrafficLight;
+  for (const auto& id : TrafficLight::getIDList()) {
+    eco_msgs::v2x::IntersectionMap map;
+    map.intersection_id(id);
+    map.revision(1);
+    std::map<std::string, std::vector<uint16_t>> groups;
+    const auto links = TrafficLight::getControlledLinks(id);
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      for (const auto& link : links[i]) groups[link.fromLane].push_back(static_cast<uint16_t>(i));
+    }
+    for (const auto& [lane, indices] : groups) {
+      eco_msgs::v2x::LaneDescription d;
+      d.lane_id(lane);
+      d.approach_edge(libsumo::Lane::getEdgeID(lane));
+      d.length_m(libsumo::Lane::getLength(lane));
+      d.speed_limit_m_s(libsumo::Lane::getMaxSpeed(lane));
+      const std::size_t n = std::min<std::size_t>(indices.size(), 8);  // the IDL's bound
+      d.signal_groups().assign(indices.begin(), indices.begin() + static_cast<long>(n));
+      map.lanes().push_back(d);
+    }
+    maps_.write(map);
   }
 }
 
@@ -152,6 +180,7 @@ void DdsLockstep::before_step(double /*time_s*/) {
   if (!lights_loaded_) {
     lights_.load();
     lights_loaded_ = true;
+    publish_maps();
   }
   const double now = libsumo::Simulation::getTime();
   std::vector<sumo::LocalPerception> avs;

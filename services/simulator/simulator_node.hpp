@@ -57,6 +57,7 @@ class DdsLockstep final : public sumo::AvController {
 
  private:
   void publish_tick(const std::vector<sumo::LocalPerception>& avs, double now);
+  void publish_maps();
   void report_fallback(std::size_t fell_back, std::size_t avs);
   std::map<std::string, eco_msgs::control::ActuationCommand> collect_commands(
       const std::vector<sumo::LocalPerception>& avs);
@@ -75,6 +76,7 @@ class DdsLockstep final : public sumo::AvController {
   dds::Writer<eco_msgs::v2x::Perception, eco_msgs::v2x::PerceptionPubSubType> perception_;
   dds::Writer<eco_msgs::v2x::VehicleState, eco_msgs::v2x::VehicleStatePubSubType> states_;
   dds::Writer<eco_msgs::sim::Clock, eco_msgs::sim::ClockPubSubType> clock_;
+  dds::Writer<eco_msgs::v2x::IntersectionMap, eco_msgs::v2x::IntersectionMapPubSubType> maps_;
   dds::Reader<eco_msgs::control::ActuationCommand, eco_msgs::control::ActuationCommandPubSubType>
       commands_;
 };
