@@ -88,9 +88,11 @@ std::string DdsDeployment::run(const scenario::ScenarioEntry& entry, int seed) {
                              std::to_string(r.exit_code) + "): " + r.output);
   }
   const csv::Table t = csv::read_file(out);
-  if (t.cell(0, "commands_missed") != "0") {
+  if (t.cell(0, "commands_missed") != "0" || t.cell(0, "commands_stale_spat") != "0") {
     throw std::runtime_error(entry.scenario_id + ": " + t.cell(0, "commands_missed") +
-                             " commands missed their deadline: not the evaluated policy's run");
+                             " commands missed their deadline and " +
+                             t.cell(0, "commands_stale_spat") +
+                             " were decided on stale SPaT: not the evaluated policy's run");
   }
   std::vector<std::string> fields;
   for (const auto& column : result_columns()) fields.push_back(t.cell(0, column));

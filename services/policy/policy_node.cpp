@@ -108,12 +108,13 @@ void PolicyNode::serve_tick(const eco_msgs::sim::Clock& clock) {
     if (p == latest_perception_.end() || p->second.first != tick) continue;  // no perception
     sumo::LocalPerception local = p->second.second;
     const auto s = recent_spat_.find(local.intersection_id);
+    bool stale = !local.intersection_id.empty();
     if (s != recent_spat_.end() && !s->second.empty()) {
       // This tick's SPaT, else the newest held (SPaT is a best-effort broadcast).
       const auto exact = s->second.find(tick);
       const spat::SpatFrame& frame =
           exact != s->second.end() ? exact->second : s->second.rbegin()->second;
-      if (exact == s->second.end()) ++stale_spat_;
+      stale = exact == s->second.end();
       try {
         local.perception.signal = spat::decode_timing(frame, local.signal_group, clock.time_s());
       } catch (const std::out_of_range&) {
@@ -124,6 +125,8 @@ void PolicyNode::serve_tick(const eco_msgs::sim::Clock& clock) {
     eco_msgs::control::ActuationCommand c;
     c.vehicle_id(id);
     c.tick(tick);
+    if (stale) ++stale_spat_;
+    c.stale_spat(stale);
     c.defer(!a.has_value());
     c.accel_m_s2(a.value_or(0.0));
     c.nominal_m_s2(a.value_or(0.0));

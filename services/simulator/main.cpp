@@ -120,16 +120,19 @@ int run(const Request& r) {
            stopped ? "stopped by signal" : "");
   std::cout << "episode " << episode_id << ": " << result.steps << " steps, commands applied "
             << counts.applied << ", missed " << counts.missed << ", invalid " << counts.invalid
-            << ", duplicated " << counts.duplicated << ", co2 " << result.metrics.co2_g_per_veh
-            << " g/veh, collisions " << result.collisions << "\n";
+            << ", duplicated " << counts.duplicated << ", stale SPaT " << counts.stale_spat
+            << ", co2 " << result.metrics.co2_g_per_veh << " g/veh, collisions "
+            << result.collisions << "\n";
   if (!r.out.empty()) {
     const eco::eval::EvalRow row{entry, r.method_label, r.seed, result};
     eco::write_file_atomically(
         r.out, eco::csv::join_row(eco::eval::result_columns()) +
-                   ",commands_applied,commands_missed,commands_invalid,commands_duplicated\n" +
+                   ",commands_applied,commands_missed,commands_invalid,commands_duplicated,"
+                   "commands_stale_spat\n" +
                    eco::csv::join_row(eco::eval::result_fields(row)) + "," +
                    std::to_string(counts.applied) + "," + std::to_string(counts.missed) + "," +
-                   std::to_string(counts.invalid) + "," + std::to_string(counts.duplicated) + "\n");
+                   std::to_string(counts.invalid) + "," + std::to_string(counts.duplicated) + "," +
+                   std::to_string(counts.stale_spat) + "\n");
   }
   return stopped ? 130 : 0;
 }

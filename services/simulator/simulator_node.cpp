@@ -60,8 +60,14 @@ DdsLockstep::DdsLockstep(const SimulatorConfig& config, dds::Participant& partic
 void DdsLockstep::wait_for_policy() {
   const auto until =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(config_.wait_for_policy_s);
+  // Every endpoint of the first tick must be matched, or its volatile samples are lost: the
+  // policies' readers of clock and perception and writers of commands, and a SPaT service.
   const auto expected = static_cast<std::size_t>(std::max(config_.expected_policies, 0));
-  while (commands_.matched() < expected && std::chrono::steady_clock::now() < until) {
+  const auto ready = [&] {
+    return commands_.matched() >= expected && clock_.matched() >= expected &&
+           perception_.matched() >= expected && signals_.matched() >= (expected > 0 ? 1u : 0u);
+  };
+  while (!ready() && std::chrono::steady_clock::now() < until) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 }
@@ -193,6 +199,7 @@ void DdsLockstep::before_step(double /*time_s*/) {
     const auto c = commands.find(a.vehicle_id);
     if (c != commands.end()) {
       ++counts_.applied;
+      if (c->second.stale_spat()) ++counts_.stale_spat;
       fleet_.apply(
           a.vehicle_id, a.perception.speed_m_s,
           c->second.defer() ? std::nullopt : std::optional<double>(c->second.accel_m_s2()));

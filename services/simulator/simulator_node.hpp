@@ -45,6 +45,7 @@ struct LockstepCounts {
   std::uint64_t missed = 0;      // AV-ticks that fell back
   std::uint64_t invalid = 0;     // commands refused (NaN, out of range, wrong tick)
   std::uint64_t duplicated = 0;  // a second command for the same AV and tick
+  std::uint64_t stale_spat = 0;  // applied commands decided without the tick's SPaT
 };
 
 // The AV controller of an episode run over DDS.

@@ -9,9 +9,7 @@ gtest_discover_tests(episode_test PROPERTIES LABELS integration DISCOVERY_TIMEOU
 
 add_test(NAME dds_deployment
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_deployment.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
-# Alone: under a fully loaded machine a rare last-digit divergence of the DDS run has been seen
-# (under investigation), and its timings are the point of some checks.
-set_tests_properties(dds_deployment PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
+set_tests_properties(dds_deployment PROPERTIES LABELS integration TIMEOUT 600)
 
 # The real eco-emission-monitor process on real DDS (loopback), fed by a test publisher.
 add_executable(emission_monitor_test emission_monitor_test.cpp)

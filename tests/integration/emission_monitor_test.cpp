@@ -698,9 +698,12 @@ TEST(EmissionMonitor, SurvivesTheSimulatorFallingSilentAndPicksUpTheNextEpisode)
   EXPECT_EQ(store.episode(first_episode)->status, fm::EpisodeStatus::lost);
   const auto cut = store.trips(first_episode);
   ASSERT_EQ(cut.size(), 4u);  // h1, a1, h2, a2 were driving at tick 15
+  // Cut by the silence, or, on a loaded machine where the next episode's first samples overtake
+  // the silence timer, by that episode: either way partial and kept.
   for (const auto& t : cut) {
     EXPECT_TRUE(t.partial) << t.vehicle_id;
-    EXPECT_EQ(t.end, fm::TripEnd::silence) << t.vehicle_id;
+    EXPECT_TRUE(t.end == fm::TripEnd::silence || t.end == fm::TripEnd::superseded)
+        << t.vehicle_id << " ended as " << static_cast<int>(t.end);
   }
   EXPECT_EQ(store.episode(next_episode)->status, fm::EpisodeStatus::finished);
   const Expected want = work_out(s.fleet, next_episode);
