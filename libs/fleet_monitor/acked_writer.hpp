@@ -2,7 +2,7 @@
 // eco::dds::Writer with a flush: the monitor's last report and trips, written just before it
 // deletes its writers at shutdown, must reach the subscribers first (delete_datawriter does not
 // wait for acknowledgements). QoS, as everywhere, from the profile named after the topic
-// (repaired where inconsistent, see profile_qos.hpp); ProfileReader is its reading side.
+// (repaired where inconsistent, see profile_qos.hpp); eco::dds::Reader is its reading side.
 #include <chrono>
 #include <string>
 

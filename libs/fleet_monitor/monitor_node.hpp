@@ -18,7 +18,7 @@
 #include "fleet_monitor/emission_store.hpp"
 #include "fleet_monitor/fleet_monitor.hpp"
 #include "fleet_monitor/monitor_config.hpp"
-#include "fleet_monitor/profile_reader.hpp"
+#include "dds/participant.hpp"
 #include "fleet_monitor/rejection_log.hpp"
 #include "idl/fleetPubSubTypes.h"
 #include "idl/simPubSubTypes.h"
@@ -62,9 +62,9 @@ class MonitorNode {
   FleetMonitor monitor_;
   // DDS entities, deleted in reverse order of creation by the member order.
   dds::Participant participant_;
-  ProfileReader<eco_msgs::sim::EpisodeEvent, eco_msgs::sim::EpisodeEventPubSubType> episodes_;
-  ProfileReader<eco_msgs::sim::Clock, eco_msgs::sim::ClockPubSubType> clocks_;
-  ProfileReader<eco_msgs::v2x::VehicleState, eco_msgs::v2x::VehicleStatePubSubType> states_;
+  dds::Reader<eco_msgs::sim::EpisodeEvent, eco_msgs::sim::EpisodeEventPubSubType> episodes_;
+  dds::Reader<eco_msgs::sim::Clock, eco_msgs::sim::ClockPubSubType> clocks_;
+  dds::Reader<eco_msgs::v2x::VehicleState, eco_msgs::v2x::VehicleStatePubSubType> states_;
   AckedWriter<eco_msgs::fleet::EmissionReport, eco_msgs::fleet::EmissionReportPubSubType> reports_;
   AckedWriter<eco_msgs::fleet::TripRecord, eco_msgs::fleet::TripRecordPubSubType> trips_;
 

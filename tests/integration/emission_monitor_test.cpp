@@ -26,7 +26,7 @@
 #include "emissions/fleet_emissions.hpp"
 #include "fleet_monitor/acked_writer.hpp"
 #include "fleet_monitor/emission_store.hpp"
-#include "fleet_monitor/profile_reader.hpp"
+#include "dds/participant.hpp"
 #include "idl/fleetPubSubTypes.h"
 #include "idl/simPubSubTypes.h"
 #include "idl/v2xPubSubTypes.h"
@@ -423,9 +423,9 @@ class Deployment {
   fm::AckedWriter<eco_msgs::v2x::VehicleState, eco_msgs::v2x::VehicleStatePubSubType> states_;
   fm::AckedWriter<eco_msgs::sim::Clock, eco_msgs::sim::ClockPubSubType> clocks_;
   fm::AckedWriter<eco_msgs::sim::EpisodeEvent, eco_msgs::sim::EpisodeEventPubSubType> episodes_;
-  fm::ProfileReader<eco_msgs::fleet::EmissionReport, eco_msgs::fleet::EmissionReportPubSubType>
+  eco::dds::Reader<eco_msgs::fleet::EmissionReport, eco_msgs::fleet::EmissionReportPubSubType>
       reports_;
-  fm::ProfileReader<eco_msgs::fleet::TripRecord, eco_msgs::fleet::TripRecordPubSubType> trips_;
+  eco::dds::Reader<eco_msgs::fleet::TripRecord, eco_msgs::fleet::TripRecordPubSubType> trips_;
   std::vector<eco_msgs::fleet::EmissionReport> reports_seen_;
   std::vector<eco_msgs::fleet::TripRecord> trips_seen_;
 };
