@@ -18,7 +18,6 @@
 #include "fleet_monitor/emission_store.hpp"
 #include "fleet_monitor/fleet_monitor.hpp"
 #include "fleet_monitor/monitor_config.hpp"
-#include "dds/participant.hpp"
 #include "fleet_monitor/rejection_log.hpp"
 #include "idl/fleetPubSubTypes.h"
 #include "idl/simPubSubTypes.h"

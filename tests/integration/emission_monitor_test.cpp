@@ -26,7 +26,6 @@
 #include "emissions/fleet_emissions.hpp"
 #include "fleet_monitor/acked_writer.hpp"
 #include "fleet_monitor/emission_store.hpp"
-#include "dds/participant.hpp"
 #include "idl/fleetPubSubTypes.h"
 #include "idl/simPubSubTypes.h"
 #include "idl/v2xPubSubTypes.h"
