@@ -8,10 +8,4 @@ double SignalPlan::cycle_s() const {
   return total;
 }
 
-LinkColour colour_of(char s) {
-  if (s == 'G' || s == 'g') return LinkColour::green;
-  if (s == 'y' || s == 'Y' || s == 'u') return LinkColour::yellow;
-  return LinkColour::red;
-}
-
 }  // namespace eco::spat

@@ -19,9 +19,6 @@ struct SignalPlan {
 };
 
 enum class LinkColour { green, yellow, red };
-// SUMO's state letters: G/g green (priority/permissive), y/Y yellow, u red-yellow, everything
-// else (r, s, o, O) counts as not green.
-LinkColour colour_of(char sumo_state);
 
 // What a vehicle approaching on one link needs to know about its signal.
 struct MovementTiming {

@@ -27,6 +27,27 @@ LocalPerception perceive(const std::string& id) {
     p.leader =
         control::Neighbour{leader.second + Vehicle::getMinGap(id), Vehicle::getSpeed(leader.first)};
   }
+  // Followers' distances are measured from their front plus their minGap.
+  const auto follower = Vehicle::getFollower(id, 250.0);
+  if (!follower.first.empty() && follower.second >= 0.0) {
+    p.follower = control::Neighbour{follower.second + Vehicle::getMinGap(follower.first),
+                                    Vehicle::getSpeed(follower.first)};
+  }
+  // Adjacent lanes: getNeighbors' mode bit 0 picks left (1) or right (0), bit 1 leaders (2) or
+  // followers (0); the closest one of each counts.
+  const auto nearest = [&](int mode, bool leaders) -> std::optional<control::Neighbour> {
+    std::optional<control::Neighbour> best;
+    for (const auto& [other, gap] : Vehicle::getNeighbors(id, mode)) {
+      const double bumper = gap + Vehicle::getMinGap(leaders ? id : other);
+      if (!best || bumper < best->gap_m)
+        best = control::Neighbour{bumper, Vehicle::getSpeed(other)};
+    }
+    return best;
+  };
+  p.left_leader = nearest(0b11, true);
+  p.left_follower = nearest(0b01, false);
+  p.right_leader = nearest(0b10, true);
+  p.right_follower = nearest(0b00, false);
   const auto next = Vehicle::getNextTLS(id);
   if (!next.empty()) {
     p.distance_to_stop_line_m = next.front().dist;

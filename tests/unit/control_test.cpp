@@ -12,10 +12,16 @@
 namespace eco {
 namespace {
 
-using spat::colour_of;
 using spat::LinkColour;
 using spat::MovementTiming;
 using spat::SignalPlan;
+
+// SUMO's state letters read directly: G/g green, y/Y/u yellow, anything else not green.
+LinkColour colour_of(char s) {
+  if (s == 'G' || s == 'g') return LinkColour::green;
+  if (s == 'y' || s == 'Y' || s == 'u') return LinkColour::yellow;
+  return LinkColour::red;
+}
 
 // An independent reading of a fixed-time plan, walking its phases directly: the oracle that
 // SPaT encoding followed by decoding must agree with.
