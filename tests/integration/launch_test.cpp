@@ -219,7 +219,10 @@ TEST_F(LaunchIntegration, PrefixesLinesOnStdoutAndWritesLogFiles) {
   EXPECT_TRUE(contains(out, "short         | hello from short\n")) << out;
   EXPECT_TRUE(contains(out, "short         | to stderr\n")) << out;
   EXPECT_TRUE(contains(out, "short         | no newline\n")) << out;
-  EXPECT_TRUE(contains(out, "a-longer-name | line one\na-longer-name | line two\n")) << out;
+  // Each service's lines keep their order; the two services run at once, so theirs interleave.
+  const auto one = out.find("a-longer-name | line one\n");
+  const auto two = out.find("a-longer-name | line two\n");
+  EXPECT_TRUE(one != std::string::npos && two != std::string::npos && one < two) << out;
   EXPECT_FALSE(contains(out, "\033[")) << "colour on a pipe";
   for (const auto& line : lines_of(out)) {
     EXPECT_TRUE(line.rfind("short         | ", 0) == 0 || line.rfind("a-longer-name | ", 0) == 0)
