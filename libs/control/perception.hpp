@@ -6,6 +6,7 @@
 
 #include "control/idm.hpp"
 #include "spat/signal_plan.hpp"
+#include "spat/spat_frame.hpp"
 
 namespace eco::control {
 
@@ -27,6 +28,13 @@ struct Perception {
   std::optional<Neighbour> follower;
   std::optional<Neighbour> left_leader, left_follower, right_leader, right_follower;
   std::optional<spat::MovementTiming> signal;  // none once past the stop line or without SPaT
+  std::optional<spat::CycleContext> cycle;     // the signal's programme, as SPaT shows it
 };
+
+// Joins an intersection's SPaT to an AV's perception: its signal group's timing and cycle. The
+// in-process evaluation and the deployed policy both go through here. Returns false, leaving
+// the perception without a signal, when the frame lacks the group.
+bool join_spat(Perception& perception, const spat::SpatFrame& frame, int signal_group,
+               double now_s);
 
 }  // namespace eco::control

@@ -2,6 +2,7 @@
 // A driving policy for one AV: perception in, acceleration out. The nominal controller, and
 // later the residual (MRTL) and from-scratch (MTL) policies, implement it; the in-process
 // evaluation and the deployed policy service call the same objects.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,23 +12,37 @@
 
 namespace eco::control {
 
+// One command: the acceleration to apply and, for a residual policy, its two parts
+// (accel = limit(nominal + residual)); a non-residual policy reports its whole output as nominal.
+struct Decision {
+  double accel_m_s2 = 0.0;
+  double nominal_m_s2 = 0.0;
+  double residual_m_s2 = 0.0;
+};
+
 class Policy {
  public:
   virtual ~Policy() = default;
   virtual std::string name() const = 0;
-  // The acceleration to apply over the next step, already within the safety limits, or none to
-  // leave the vehicle to its own driver model for this step.
-  virtual std::optional<double> acceleration(const Perception& perception) = 0;
+  // The learned policy's version (its training iteration); 0 for fixed controllers.
+  virtual std::uint32_t version() const { return 0; }
+  // The command for the next step, already within the safety limits, or none to leave the
+  // vehicle to its own driver model for this step.
+  virtual std::optional<Decision> decide(const Perception& perception) = 0;
+  std::optional<double> acceleration(const Perception& perception) {
+    const auto d = decide(perception);
+    return d ? std::optional<double>(d->accel_m_s2) : std::nullopt;
+  }
 };
 
 class NominalPolicy final : public Policy {
  public:
   explicit NominalPolicy(NominalParams params = {}) : params_(params) {}
   std::string name() const override { return "nominal"; }
-  std::optional<double> acceleration(const Perception& p) override {
+  std::optional<Decision> decide(const Perception& p) override {
     const NominalAction action = nominal_action(p, params_);
     if (action.mode == NominalMode::idm) return std::nullopt;  // v_target = v_IDM
-    return action.accel_m_s2;
+    return Decision{action.accel_m_s2, action.accel_m_s2, 0.0};
   }
   const NominalParams& params() const { return params_; }
 

@@ -1,5 +1,7 @@
 #include "spat/spat_frame.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -77,7 +79,9 @@ SpatFrame encode_spat(const ControllerState& c, std::uint64_t tick, double now_s
   return frame;
 }
 
-MovementTiming decode_timing(const SpatFrame& frame, int signal_group, double now_s) {
+namespace {
+
+const MovementState& movement_of(const SpatFrame& frame, int signal_group) {
   const MovementState* m = nullptr;
   for (const auto& candidate : frame.movements) {
     if (candidate.signal_group == signal_group) m = &candidate;
@@ -86,6 +90,69 @@ MovementTiming decode_timing(const SpatFrame& frame, int signal_group, double no
     throw std::out_of_range(frame.intersection_id + ": no signal group " +
                             std::to_string(signal_group) + " in SPaT");
   }
+  return *m;
+}
+
+// Times at which the group's green starts, as far as the frame shows them (the current event's
+// start is unknown, so a green in progress does not count).
+std::vector<double> green_starts(const MovementState& m) {
+  std::vector<double> starts;
+  for (std::size_t k = 1; k < m.events.size(); ++k) {
+    if (colour_of(m.events[k].phase) == LinkColour::green &&
+        colour_of(m.events[k - 1].phase) != LinkColour::green) {
+      starts.push_back(m.events[k - 1].likely_end_s);
+    }
+  }
+  return starts;
+}
+
+}  // namespace
+
+std::optional<CycleContext> decode_cycle(const SpatFrame& frame, int signal_group) {
+  const auto& ev = movement_of(frame, signal_group).events;
+  // The cycle: the first event index m whose events repeat the frame's from the start, phases
+  // and durations alike; its span from the current event's end is one cycle, and events 1..m
+  // are exactly one cycle of the group's colours.
+  const auto duration = [&](std::size_t k) { return ev[k].likely_end_s - ev[k - 1].likely_end_s; };
+  constexpr double kSame = 0.05;  // s: equal times, allowing for rounding in transit
+  std::size_t m = 0;
+  for (std::size_t cand = 2; cand < ev.size() && m == 0; ++cand) {
+    bool repeats = ev[cand].phase == ev[0].phase;
+    for (std::size_t k = cand + 1; repeats && k < ev.size(); ++k) {
+      repeats =
+          ev[k].phase == ev[k - cand].phase && std::abs(duration(k) - duration(k - cand)) <= kSame;
+    }
+    if (repeats) m = cand;
+  }
+  if (m == 0) return std::nullopt;
+  CycleContext c;
+  c.cycle_s = ev[m].likely_end_s - ev[0].likely_end_s;
+  for (std::size_t k = 1; k <= m; ++k) {
+    const LinkColour colour = colour_of(ev[k].phase);
+    if (colour == LinkColour::green) c.green_s += duration(k);
+    if (colour == LinkColour::red) c.red_s += duration(k);
+  }
+  // Stages: green starts of every group folded into one cycle; every group's frame covers a
+  // cycle beyond the current phase, so each start shows at least once.
+  std::vector<double> offsets;
+  const double origin = ev[0].likely_end_s;
+  for (const auto& other : frame.movements) {
+    for (const double t : green_starts(other)) {
+      offsets.push_back(std::fmod(std::fmod(t - origin, c.cycle_s) + c.cycle_s, c.cycle_s));
+    }
+  }
+  std::sort(offsets.begin(), offsets.end());
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    if (i == 0 || offsets[i] - offsets[i - 1] > kSame) ++c.green_stages;
+  }
+  if (c.green_stages > 1 && c.cycle_s - offsets.back() + offsets.front() <= kSame) {
+    --c.green_stages;  // one start seen on both sides of the fold
+  }
+  return c;
+}
+
+MovementTiming decode_timing(const SpatFrame& frame, int signal_group, double now_s) {
+  const MovementState* m = &movement_of(frame, signal_group);
   constexpr double inf = std::numeric_limits<double>::infinity();
   const auto& ev = m->events;
   MovementTiming t;

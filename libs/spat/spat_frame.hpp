@@ -5,6 +5,7 @@
 // evaluation goes through the same encode and decode as the DDS deployment, so both see
 // bit-identical timings.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,5 +63,20 @@ SpatFrame encode_spat(const ControllerState& controller, std::uint64_t tick, dou
 // The timing of one signal group as of `now_s`; throws std::out_of_range for a group the frame
 // lacks. A group that never turns green within the frame gets infinite times.
 MovementTiming decode_timing(const SpatFrame& frame, int signal_group, double now_s);
+
+// The cycle of one signal group as the frame describes it: what a learned policy is told about
+// its signal's programme (the paper's context: green time, red time, phase count).
+struct CycleContext {
+  double cycle_s = 0.0;
+  double green_s = 0.0;  // green per cycle
+  double red_s = 0.0;    // red per cycle, clearance (yellow) excluded
+  // Distinct green starts per cycle over every signal group of the intersection: its number of
+  // stages, 2 for a plain two-phase crossing, more with protected turns.
+  int green_stages = 0;
+};
+
+// None when the frame does not show the group through a whole cycle (a group that never
+// changes, or a frame cut short); throws std::out_of_range for a group the frame lacks.
+std::optional<CycleContext> decode_cycle(const SpatFrame& frame, int signal_group);
 
 }  // namespace eco::spat

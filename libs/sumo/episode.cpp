@@ -77,10 +77,10 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
   // (what SUMO's own outputs label them with). All bookkeeping uses that state time.
   for (long k = 0; (static_cast<double>(k) + 0.5) * dt < end; ++k) {
     const double upcoming = static_cast<double>(k) * dt;
-    if (controller != nullptr && upcoming + 0.5 * dt >= timing.warmup_s) {
-      controller->before_step(upcoming);
-    }
+    const bool controlled = controller != nullptr && upcoming + 0.5 * dt >= timing.warmup_s;
+    if (controlled) controller->before_step(upcoming);
     Simulation::step();
+    if (controlled) controller->after_step();
     const double now = Simulation::getTime() - dt;
     ++result.steps;
     result.vehicle_updates += Vehicle::getIDCount();

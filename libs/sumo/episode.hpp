@@ -36,6 +36,8 @@ class AvController {
  public:
   virtual ~AvController() = default;
   virtual void before_step(double time_s) = 0;
+  // After a measured step, with SUMO's state at the step's end (a learner's rewards).
+  virtual void after_step() {}
 };
 
 struct EpisodeResult {

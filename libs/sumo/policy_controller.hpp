@@ -9,6 +9,11 @@
 
 namespace eco::sumo {
 
+// An AV's perception with its intersection's SPaT joined, as the deployment would see it.
+control::Perception perceive_with_spat(const std::string& vehicle_id,
+                                       const std::map<std::string, spat::SpatFrame>& spat,
+                                       double now_s);
+
 class PolicyController final : public AvController {
  public:
   PolicyController(control::Policy& policy, std::string av_type, double step_s);

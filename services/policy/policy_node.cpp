@@ -15,7 +15,9 @@ namespace {
 class PassThrough final : public control::Policy {
  public:
   std::string name() const override { return "idm"; }
-  std::optional<double> acceleration(const control::Perception&) override { return std::nullopt; }
+  std::optional<control::Decision> decide(const control::Perception&) override {
+    return std::nullopt;
+  }
 };
 
 }  // namespace
@@ -115,24 +117,22 @@ void PolicyNode::serve_tick(const eco_msgs::sim::Clock& clock) {
       const spat::SpatFrame& frame =
           exact != s->second.end() ? exact->second : s->second.rbegin()->second;
       stale = exact == s->second.end();
-      try {
-        local.perception.signal = spat::decode_timing(frame, local.signal_group, clock.time_s());
-      } catch (const std::out_of_range&) {
-        // No such signal group in that SPaT: drive without it (the nominal falls back to IDM).
-      }
+      // Without its signal group in that SPaT the AV drives without it (nominal: IDM).
+      control::join_spat(local.perception, frame, local.signal_group, clock.time_s());
     }
-    const std::optional<double> a = policy_->acceleration(local.perception);
+    const std::optional<control::Decision> a = policy_->decide(local.perception);
     eco_msgs::control::ActuationCommand c;
     c.vehicle_id(id);
     c.tick(tick);
     if (stale) ++stale_spat_;
     c.stale_spat(stale);
     c.defer(!a.has_value());
-    c.accel_m_s2(a.value_or(0.0));
-    c.nominal_m_s2(a.value_or(0.0));
-    c.residual_m_s2(0.0);
+    const control::Decision d = a.value_or(control::Decision{});
+    c.accel_m_s2(d.accel_m_s2);
+    c.nominal_m_s2(d.nominal_m_s2);
+    c.residual_m_s2(d.residual_m_s2);
     c.policy(policy_->name());
-    c.policy_version(0);
+    c.policy_version(policy_->version());
     commands_.write(c);
     ++commands_sent_;
     vehicles_served_.insert(id);

@@ -212,5 +212,39 @@ TEST(Nominal, LimitsRejectNonFiniteAndReversing) {
   EXPECT_DOUBLE_EQ(control::limit_acceleration(-4, 1, params), -2.0);  // stops, never reverses
 }
 
+TEST(Spat, CycleContextFromAnyPointOfTheCycle) {
+  // Link 0 of the protected-left program: 27 s green, 3 s yellow, 30 s red; links 0-1 start
+  // green together, link 2 (the protected left) earlier: two stages.
+  const SignalPlan p{{{7, "rrG"},
+                      {3, "rry"},
+                      {2, "rrr"},
+                      {27, "GGr"},
+                      {3, "yyr"},
+                      {2, "rrr"},
+                      {9, "rrr"},
+                      {3, "rrr"},
+                      {2, "rrr"}}};
+  for (std::size_t phase = 0; phase < p.phases.size(); ++phase) {
+    for (double remaining : {0.5, p.phases[phase].duration_s}) {
+      const double now = 100.0;
+      const auto frame = spat::encode_spat({"C", p, phase, now + remaining}, 1, now);
+      const auto through = spat::decode_cycle(frame, 0);
+      ASSERT_TRUE(through.has_value()) << phase;
+      EXPECT_NEAR(through->cycle_s, 58.0, 1e-9) << phase;
+      EXPECT_NEAR(through->green_s, 27.0, 1e-9) << phase;
+      EXPECT_NEAR(through->red_s, 28.0, 1e-9) << phase;
+      EXPECT_EQ(through->green_stages, 2) << phase;
+      const auto left = spat::decode_cycle(frame, 2);
+      ASSERT_TRUE(left.has_value());
+      EXPECT_NEAR(left->green_s, 7.0, 1e-9);
+      EXPECT_NEAR(left->red_s, 48.0, 1e-9);
+    }
+  }
+  const SignalPlan never_changes{{{10, "r"}, {10, "r"}}};
+  EXPECT_FALSE(spat::decode_cycle(spat::encode_spat({"C", never_changes, 0, 105}, 1, 100), 0));
+  EXPECT_THROW(spat::decode_cycle(spat::encode_spat({"C", p, 0, 105}, 1, 100), 7),
+               std::out_of_range);
+}
+
 }  // namespace
 }  // namespace eco
