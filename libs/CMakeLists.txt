@@ -1,6 +1,7 @@
 # Libraries in dependency order; services are thin shells over them.
 add_subdirectory(common)
 add_subdirectory(config)
+add_subdirectory(learn)
 add_subdirectory(emissions)
 add_subdirectory(spat)
 add_subdirectory(control)

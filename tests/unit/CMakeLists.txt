@@ -17,3 +17,10 @@ eco_unit_test(idl_test SOURCES idl_test.cpp LIBS eco_idl)
 eco_unit_test(control_test SOURCES control_test.cpp LIBS eco_control)
 eco_unit_test(fleet_monitor_test SOURCES fleet_monitor_test.cpp LIBS eco_fleet_monitor_node)
 eco_unit_test(launch_test SOURCES launch_test.cpp LIBS eco_launch)
+find_package(ZLIB REQUIRED)
+eco_unit_test(learn_test
+  SOURCES learn/adam_test.cpp learn/alloc_counter.cpp learn/gae_test.cpp
+          learn/gaussian_policy_test.cpp learn/mlp_test.cpp learn/normalizer_test.cpp
+          learn/policy_file_test.cpp learn/ppo_config_test.cpp learn/ppo_loss_test.cpp
+          learn/ppo_trainer_test.cpp learn/rollout_batch_test.cpp
+  LIBS eco_learn ZLIB::ZLIB)

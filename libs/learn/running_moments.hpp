@@ -1,0 +1,33 @@
+#pragma once
+// Running mean and variance per feature, in double, updated batch by batch and mergeable across
+// workers with the parallel form of Welford's algorithm (Chan et al.): merging the moments of
+// two sample sets gives the moments of their union, in any order.
+#include <Eigen/Core>
+
+namespace eco::learn {
+
+class RunningMoments {
+ public:
+  explicit RunningMoments(Eigen::Index size = 0);
+  // Restores a saved state; throws std::invalid_argument if it is inconsistent.
+  RunningMoments(double count, Eigen::VectorXd mean, Eigen::VectorXd variance);
+
+  Eigen::Index size() const { return mean_.size(); }
+  double count() const { return count_; }
+  const Eigen::VectorXd& mean() const { return mean_; }
+  // Population variance (divides by count); 0 before any sample.
+  Eigen::VectorXd variance() const;
+
+  // Adds the samples in the columns of `batch` (size x N).
+  void add(const Eigen::Ref<const Eigen::MatrixXf>& batch);
+  void add(const RunningMoments& other);
+  // One sample, without allocating (Welford's update).
+  void add_sample(const Eigen::Ref<const Eigen::VectorXd>& x);
+
+ private:
+  double count_ = 0.0;
+  Eigen::VectorXd mean_;
+  Eigen::VectorXd m2_;  // sum of squared deviations from the mean
+};
+
+}  // namespace eco::learn

@@ -1,0 +1,18 @@
+#include "alloc_counter.hpp"
+
+#include <atomic>
+
+extern "C" void* __libc_malloc(std::size_t size);
+
+namespace {
+std::atomic<std::size_t> g_allocations{0};
+}
+
+namespace eco::learn::testing {
+std::size_t allocation_count() { return g_allocations.load(); }
+}  // namespace eco::learn::testing
+
+extern "C" void* malloc(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
