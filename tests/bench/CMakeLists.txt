@@ -6,3 +6,6 @@ target_link_libraries(emissions_bench PRIVATE eco_emissions benchmark::benchmark
 
 add_executable(lockstep_bench lockstep_bench.cpp)
 target_link_libraries(lockstep_bench PRIVATE eco_v2x eco_dds)
+
+add_executable(learn_bench learn_bench.cpp)
+target_link_libraries(learn_bench PRIVATE eco_learn benchmark::benchmark)
