@@ -38,6 +38,23 @@ void RunningMoments::add(const Eigen::Ref<const Eigen::MatrixXf>& batch) {
   add(other);
 }
 
+std::vector<double> RunningMoments::to_flat() const {
+  std::vector<double> flat = {count_};
+  const Eigen::VectorXd var = variance();
+  flat.insert(flat.end(), mean_.begin(), mean_.end());
+  flat.insert(flat.end(), var.begin(), var.end());
+  return flat;
+}
+
+RunningMoments RunningMoments::from_flat(std::span<const double> flat) {
+  if (flat.size() % 2 != 1) {
+    throw std::invalid_argument("running moments: a flat state has 1 + 2 x size values");
+  }
+  const auto n = static_cast<Eigen::Index>(flat.size() / 2);
+  return RunningMoments(flat[0], Eigen::Map<const Eigen::VectorXd>(flat.data() + 1, n),
+                        Eigen::Map<const Eigen::VectorXd>(flat.data() + 1 + n, n));
+}
+
 void RunningMoments::add_sample(const Eigen::Ref<const Eigen::VectorXd>& x) {
   if (x.size() != mean_.size()) {
     throw std::invalid_argument("running moments: sample has the wrong feature count");

@@ -3,6 +3,8 @@
 // workers with the parallel form of Welford's algorithm (Chan et al.): merging the moments of
 // two sample sets gives the moments of their union, in any order.
 #include <Eigen/Core>
+#include <span>
+#include <vector>
 
 namespace eco::learn {
 
@@ -21,6 +23,11 @@ class RunningMoments {
   // Adds the samples in the columns of `batch` (size x N).
   void add(const Eigen::Ref<const Eigen::MatrixXf>& batch);
   void add(const RunningMoments& other);
+  // The state as [count, mean..., variance...], e.g. to send a worker's moments to the trainer,
+  // and back; from_flat throws std::invalid_argument on a bad length or value.
+  std::vector<double> to_flat() const;
+  static RunningMoments from_flat(std::span<const double> flat);
+
   // One sample, without allocating (Welford's update).
   void add_sample(const Eigen::Ref<const Eigen::VectorXd>& x);
 

@@ -5,6 +5,7 @@
 // parameters of order 0.1..1. Gradients are compared as whole vectors by relative error, which
 // is robust to the few components that are tiny.
 #include <Eigen/Core>
+#include <algorithm>
 #include <functional>
 
 namespace eco::learn::testing {

@@ -60,6 +60,13 @@ TEST(RunningMoments, SavedStateRestoresAndBadStateIsRefused) {
   reference.add(samples(2, 20, 4));
   EXPECT_TRUE(more.mean().isApprox(reference.mean(), 1e-12));
   EXPECT_TRUE(more.variance().isApprox(reference.variance(), 1e-12));
+  const RunningMoments sent = RunningMoments::from_flat(m.to_flat());
+  EXPECT_EQ(sent.count(), m.count());
+  EXPECT_EQ(sent.mean(), m.mean());
+  EXPECT_TRUE(sent.variance().isApprox(m.variance(), 1e-15));
+  EXPECT_EQ(m.to_flat().size(), 5u);
+  EXPECT_THROW(RunningMoments::from_flat(std::vector<double>{1, 2}), std::invalid_argument);
+  EXPECT_THROW(RunningMoments::from_flat(std::vector<double>{1, NAN, 1}), std::invalid_argument);
   EXPECT_THROW(RunningMoments(-1, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)),
                std::invalid_argument);
   EXPECT_THROW(RunningMoments(1, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Constant(2, -1)),
