@@ -140,23 +140,23 @@ PpoStats PpoTrainer::update(const RolloutBatch& batch) {
   stats.sample_count = n;
   if (n == 0) return stats;
 
-  std::vector<float> values = batch.values;
-  if (values.empty()) {
-    const Eigen::RowVectorXf v = this->values(Eigen::Map<const Eigen::MatrixXf>(
+  std::vector<float> step_values = batch.values;
+  if (step_values.empty()) {
+    const Eigen::RowVectorXf v = values(Eigen::Map<const Eigen::MatrixXf>(
         batch.observations.data(), obs, static_cast<Eigen::Index>(n)));
-    values.assign(v.data(), v.data() + v.size());
+    step_values.assign(v.data(), v.data() + v.size());
   }
   Eigen::MatrixXf finals(obs, static_cast<Eigen::Index>(batch.segments.size()));
   for (std::size_t s = 0; s < batch.segments.size(); ++s) {
     finals.col(static_cast<Eigen::Index>(s)) =
         Eigen::Map<const Eigen::VectorXf>(batch.segments[s].final_observation.data(), obs);
   }
-  const Eigen::RowVectorXf final_values = this->values(finals);
+  const Eigen::RowVectorXf final_values = values(finals);
   const AdvantageEstimate gae =
-      estimate_advantages(batch.rewards, values, batch.segments,
+      estimate_advantages(batch.rewards, step_values, batch.segments,
                           {final_values.data(), static_cast<std::size_t>(final_values.size())},
                           config_.gamma, config_.gae_lambda);
-  stats.explained_variance = explained_variance(values, gae.returns);
+  stats.explained_variance = explained_variance(step_values, gae.returns);
 
   const bool train_actor = iteration_ >= config_.critic_warmup_iterations;
   stats.actor_trained = train_actor;
@@ -179,7 +179,7 @@ PpoStats PpoTrainer::update(const RolloutBatch& batch) {
               ? std::min(n, begin + static_cast<std::size_t>(config_.minibatch_size))
               : (k + 1) * n / minibatches;
       gather(batch, std::span(order).subspan(begin, end - begin), gae.advantages, gae.returns,
-             values);
+             step_values);
       grad_.setZero();
       const LossTerms t = loss_.evaluate(actor_, critic_, minibatch_, train_actor,
                                          grad_.head(actor_n), grad_.tail(critic_n));

@@ -5,7 +5,8 @@
 // bootstrapped with the critic's value of `final_observation`.
 //
 // Observations are the policy's inputs, i.e. already normalised with the normaliser the rollout
-// side used. `values` may be left empty, and the trainer then evaluates its critic itself.
+// side used. `values` may be left empty, and the trainer then evaluates its critic itself; the
+// values of final observations always come from the trainer's critic.
 //
 // Flat float encoding (serialize/deserialize), all counts as exact float integers (< 2^24):
 //   [magic 0x4c52 (19538), version 1, obs_size, action_size, step_count, segment_count,

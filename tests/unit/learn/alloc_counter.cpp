@@ -2,6 +2,15 @@
 
 #include <atomic>
 
+#if defined(__SANITIZE_ADDRESS__)
+
+namespace eco::learn::testing {
+bool allocation_counting_available() { return false; }
+std::size_t allocation_count() { return 0; }
+}  // namespace eco::learn::testing
+
+#else
+
 extern "C" void* __libc_malloc(std::size_t size);
 
 namespace {
@@ -9,6 +18,7 @@ std::atomic<std::size_t> g_allocations{0};
 }
 
 namespace eco::learn::testing {
+bool allocation_counting_available() { return true; }
 std::size_t allocation_count() { return g_allocations.load(); }
 }  // namespace eco::learn::testing
 
@@ -16,3 +26,5 @@ extern "C" void* malloc(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   return __libc_malloc(size);
 }
+
+#endif

@@ -132,12 +132,20 @@ TEST(Mlp, SingleSampleInferenceMatchesTheBatchAndDoesNotAllocate) {
   MlpActivations acts;
   net.forward(x, acts);
   MlpWorkspace ws = net.make_workspace();
+  if (testing::allocation_counting_available()) {
+    // The counter sees Eigen's allocations, so a silent zero below means something.
+    const std::size_t before = testing::allocation_count();
+    const Eigen::VectorXf scratch = x.col(0) * 2.0f;
+    EXPECT_GT(testing::allocation_count(), before) << scratch(0);
+  }
   for (int s = 0; s < 8; ++s) {
     const Eigen::VectorXf sample = x.col(s);
     const std::size_t before = testing::allocation_count();
     const Eigen::VectorXf& y = net.forward_one(sample, ws);
     const std::size_t after = testing::allocation_count();
-    EXPECT_EQ(after, before) << "forward_one allocated";
+    if (testing::allocation_counting_available()) {
+      EXPECT_EQ(after, before) << "forward_one allocated";
+    }
     EXPECT_NEAR(y(0), acts.output()(0, s), 1e-5f);
   }
 }
