@@ -70,10 +70,8 @@ PpoConfig read_ppo_config(const config::Section& s) {
 }
 
 PpoConfig load_ppo_config(const std::filesystem::path& file) {
-  const config::Section root = config::load_file(file);
-  const PpoConfig c = read_ppo_config(root.section("ppo"));
-  root.reject_unknown_keys();
-  return c;
+  // Other top-level sections belong to other readers, so only `ppo:` is checked for strays.
+  return read_ppo_config(config::load_file(file).section("ppo"));
 }
 
 std::string to_yaml(const PpoConfig& c) {

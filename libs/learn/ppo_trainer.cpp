@@ -87,6 +87,10 @@ Eigen::RowVectorXf PpoTrainer::values(const Eigen::Ref<const Eigen::MatrixXf>& o
   return value_acts_.output().row(0);
 }
 
+PolicyBundle PpoTrainer::snapshot(std::string kind, const ObservationNormalizer& normalizer) const {
+  return {std::move(kind), iteration_, actor_, critic_, normalizer, to_yaml(config_)};
+}
+
 void PpoTrainer::set_learning_rates(double actor, double critic) {
   if (!(actor >= 0) || !(critic >= 0)) throw std::invalid_argument("learning rates must be >= 0");
   actor_adam_.set_learning_rate(actor);

@@ -10,6 +10,7 @@
 #include "learn/adam.hpp"
 #include "learn/gaussian_policy.hpp"
 #include "learn/mlp.hpp"
+#include "learn/policy_file.hpp"
 #include "learn/ppo_config.hpp"
 #include "learn/ppo_loss.hpp"
 #include "learn/rollout_batch.hpp"
@@ -49,6 +50,10 @@ class PpoTrainer {
   const PpoConfig& config() const { return config_; }
   // Updates done so far (warm-up included): the version of the current weights.
   long iteration() const { return iteration_; }
+
+  // The current weights as a policy to save or publish: version = iteration(), the training
+  // configuration as YAML, and the normaliser the rollouts used.
+  PolicyBundle snapshot(std::string kind, const ObservationNormalizer& normalizer) const;
 
   // For learning-rate schedules (e.g. linear decay), set between updates.
   void set_learning_rates(double actor, double critic);

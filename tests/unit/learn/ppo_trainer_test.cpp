@@ -199,6 +199,40 @@ TEST(PpoTrainer, WarmUpTrainsOnlyTheCriticAndStatsAreSane) {
   EXPECT_EQ(trainer.iteration(), 3);
 }
 
+// The paper's networks from the defaults file: the residual starts at exactly 0 for any input.
+TEST(PpoTrainer, DefaultNetworksStartWithAZeroResidual) {
+  const PpoConfig config = load_ppo_config(ECO_SOURCE_DIR "/configs/training/ppo-defaults.yaml");
+  const PpoTrainer trainer(config, 30, 1);
+  EXPECT_EQ(trainer.actor().mean_net().layer_sizes(), (std::vector<int>{30, 128, 128, 128, 1}));
+  EXPECT_EQ(trainer.critic().layer_sizes(), (std::vector<int>{30, 128, 128, 128, 1}));
+  EXPECT_TRUE(trainer.actor().log_std().isZero());
+  MlpActivations acts;
+  NormalSampler normal(1);
+  Eigen::MatrixXf obs(30, 64);
+  for (float& x : obs.reshaped()) x = 5.0f * static_cast<float>(normal.next());
+  trainer.actor().mean_net().forward(obs, acts);
+  EXPECT_TRUE((acts.output().array() == 0.0f).all());
+}
+
+TEST(PpoTrainer, SnapshotCarriesVersionConfigAndWeights) {
+  PpoConfig config = lqr_config();
+  config.critic_warmup_iterations = 0;
+  PpoTrainer trainer(config, 1, 1);
+  Rng starts(5);
+  NormalSampler noise(6);
+  trainer.update(collect(Lqr(), trainer.actor(), starts, noise, 8));
+  trainer.update(collect(Lqr(), trainer.actor(), starts, noise, 8));
+  const PolicyBundle saved =
+      decode_policy(encode_policy(trainer.snapshot("mrtl", ObservationNormalizer(1))), "snapshot");
+  EXPECT_EQ(saved.policy_version, 2);
+  EXPECT_EQ(saved.actor.parameters(), trainer.actor().parameters());
+  ASSERT_TRUE(saved.critic.has_value());
+  EXPECT_EQ(saved.critic->parameters(), trainer.critic().parameters());
+  const PpoConfig read_back =
+      read_ppo_config(config::load_text(saved.training_config, "snapshot").section("ppo"));
+  EXPECT_EQ(to_yaml(read_back), to_yaml(config));
+}
+
 TEST(PpoTrainer, UsesProvidedValuesAndRefusesMismatchedBatches) {
   PpoConfig config = lqr_config();
   config.minibatch_count = 0;
