@@ -3,7 +3,7 @@ find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(ECO_IDL_FILES v2x.idl control.idl sim.idl fleet.idl)
+set(ECO_IDL_FILES v2x.idl control.idl sim.idl fleet.idl training.idl)
 set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated/idl)
 set(generated_sources)
 foreach(idl ${ECO_IDL_FILES})

@@ -13,5 +13,9 @@ inline constexpr const char* kSignalController = "eco/sim/signal_controller";
 inline constexpr const char* kEpisode = "eco/sim/episode";
 inline constexpr const char* kEmissionReport = "eco/fleet/emission_report";
 inline constexpr const char* kTrip = "eco/fleet/trip";
+inline constexpr const char* kPolicyWeights = "eco/train/weights";
+inline constexpr const char* kRolloutTask = "eco/train/task";
+inline constexpr const char* kRolloutChunk = "eco/train/rollout";
+inline constexpr const char* kWorkerStatus = "eco/train/worker_status";
 
 }  // namespace eco::dds::topics

@@ -50,11 +50,19 @@ DdsDeployment::DdsDeployment(DdsDeploymentOptions options) : options_(std::move(
   services_.push_back(spawn({executable("eco-spat").string(), "--config",
                              (services / "spat.yaml").string(), "--domain", domain},
                             scratch_ / "spat.log"));
-  services_.push_back(
-      spawn({executable("eco-policy").string(), "--config", (services / "policy.yaml").string(),
-             "--evaluation", options_.eval_config.string(), "--method", options_.method, "--domain",
-             domain},
-            scratch_ / "policy.log"));
+  std::vector<std::string> policy = {executable("eco-policy").string(),
+                                     "--config",
+                                     (services / "policy.yaml").string(),
+                                     "--evaluation",
+                                     options_.eval_config.string(),
+                                     "--method",
+                                     options_.method,
+                                     "--domain",
+                                     domain};
+  if (!options_.policy_file.empty()) {
+    policy.insert(policy.end(), {"--policy", std::filesystem::absolute(options_.policy_file)});
+  }
+  services_.push_back(spawn(policy, scratch_ / "policy.log"));
 }
 
 DdsDeployment::~DdsDeployment() {

@@ -15,7 +15,8 @@ struct DdsDeploymentOptions {
   std::filesystem::path configs_dir;   // configs/ of the repository
   std::filesystem::path eval_config;   // timing, fleet and nominal parameters
   std::filesystem::path catalog;
-  std::string method;  // nominal | idm
+  std::string method;                 // nominal | idm | mrtl | mtl
+  std::filesystem::path policy_file;  // the learned methods' policy
   int domain = 0;
 };
 

@@ -12,9 +12,11 @@
 namespace eco::eval {
 
 const std::vector<std::string>& available_methods() {
-  static const std::vector<std::string> methods = {"idm", "nominal"};
+  static const std::vector<std::string> methods = {"idm", "nominal", "mrtl", "mtl"};
   return methods;
 }
+
+bool is_learned_method(const std::string& method) { return method == "mrtl" || method == "mtl"; }
 
 void check_method(const std::string& method) {
   for (const auto& m : available_methods()) {
@@ -26,12 +28,24 @@ void check_method(const std::string& method) {
 }
 
 ScenarioEvaluator::ScenarioEvaluator(const EvalConfig& config,
-                                     const std::filesystem::path& catalog_file, std::string method)
+                                     const std::filesystem::path& catalog_file, std::string method,
+                                     const std::filesystem::path& policy_file)
     : config_(config),
       catalog_dir_(std::filesystem::absolute(catalog_file).parent_path()),
       method_(std::move(method)),
       emissions_(emissions::FleetEmissions::from_config(config.fleet_config)) {
   check_method(method_);
+  if (is_learned_method(method_)) {
+    if (policy_file.empty())
+      throw std::invalid_argument("method " + method_ + " needs a policy file");
+    const learn::PolicyBundle bundle = learn::load_policy_file(policy_file);
+    if (bundle.kind != method_) {
+      throw std::invalid_argument(policy_file.string() + " holds a " + bundle.kind +
+                                  " policy, not " + method_);
+    }
+    actor_.emplace(rl::Actor::from_bundle(bundle, config_.nominal));
+    policy_version_ = static_cast<std::uint32_t>(bundle.policy_version);
+  }
 }
 
 ScenarioEvaluator::~ScenarioEvaluator() {
@@ -76,6 +90,7 @@ EvalRow ScenarioEvaluator::evaluate(const scenario::ScenarioEntry& entry, int se
   sumo::EpisodeRunner runner(simulation_, emissions_);
   std::unique_ptr<control::Policy> policy;
   if (method_ == "nominal") policy = std::make_unique<control::NominalPolicy>(config_.nominal);
+  if (actor_) policy = std::make_unique<rl::LearnedPolicy>(*actor_, policy_version_);
   std::optional<sumo::PolicyController> controller;
   if (policy) controller.emplace(*policy, scenario::kAvType, t.step_s);
   EvalRow row{entry, method_, seed, runner.run(spec, controller ? &*controller : nullptr)};

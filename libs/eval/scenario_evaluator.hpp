@@ -10,20 +10,25 @@
 #include "emissions/fleet_emissions.hpp"
 #include "eval/eval_config.hpp"
 #include "eval/result_row.hpp"
+#include "rl/actor.hpp"
 #include "scenario/suite.hpp"
 #include "sumo/simulation.hpp"
 
 namespace eco::eval {
 
-// The methods eco-eval knows; "idm" leaves every vehicle to SUMO's IDM.
+// The methods eco-eval knows; "idm" leaves every vehicle to SUMO's IDM; "mrtl" and "mtl" drive
+// the AVs with a trained policy file.
 const std::vector<std::string>& available_methods();
+bool is_learned_method(const std::string& method);
 // Throws std::invalid_argument listing the available methods.
 void check_method(const std::string& method);
 
 class ScenarioEvaluator {
  public:
+  // `policy_file`: the trained policy of the learned methods (mrtl, mtl), refused if its kind
+  // differs from the method's.
   ScenarioEvaluator(const EvalConfig& config, const std::filesystem::path& catalog_file,
-                    std::string method);
+                    std::string method, const std::filesystem::path& policy_file = {});
   ~ScenarioEvaluator();
 
   // Seed 0 uses the catalog's route file; other seeds regenerate the demand from the suite saved
@@ -36,6 +41,8 @@ class ScenarioEvaluator {
   EvalConfig config_;
   std::filesystem::path catalog_dir_;
   std::string method_;
+  std::optional<rl::Actor> actor_;
+  std::uint32_t policy_version_ = 0;
   std::optional<scenario::SuiteConfig> suite_;
   std::filesystem::path scratch_dir_;
   emissions::FleetEmissions emissions_;

@@ -9,6 +9,7 @@ add_library(eco_learn
   normal.cpp
   observation_normalizer.cpp
   policy_file.cpp
+  ppo_checkpoint.cpp
   ppo_config.cpp
   ppo_loss.cpp
   ppo_trainer.cpp

@@ -33,6 +33,16 @@ void Adam::step(Eigen::Ref<Eigen::VectorXf> params, const Eigen::Ref<const Eigen
   params.array() -= step_size * m_.array() / (v_.array().sqrt() / sqrt_c2 + eps);
 }
 
+void Adam::restore(Eigen::VectorXf first, Eigen::VectorXf second, long steps) {
+  if (first.size() != m_.size() || second.size() != v_.size() || steps < 0 || !first.allFinite() ||
+      !second.allFinite() || (second.array() < 0).any()) {
+    throw std::invalid_argument("Adam: restored moments do not fit this optimiser");
+  }
+  m_ = std::move(first);
+  v_ = std::move(second);
+  steps_ = steps;
+}
+
 double clip_grad_norm(Eigen::Ref<Eigen::VectorXf> grad, double max_norm) {
   const double norm = grad.cast<double>().norm();
   if (norm > max_norm && norm > 0) grad *= static_cast<float>(max_norm / norm);

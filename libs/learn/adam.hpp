@@ -23,6 +23,11 @@ class Adam {
   void set_learning_rate(double lr) { config_.learning_rate = lr; }
   const AdamConfig& config() const { return config_; }
   long step_count() const { return steps_; }
+  // The moment estimates, for checkpoints: restore() continues exactly where step() left off.
+  const Eigen::VectorXf& first_moment() const { return m_; }
+  const Eigen::VectorXf& second_moment() const { return v_; }
+  // Throws std::invalid_argument for moments of the wrong length, non-finite or negative ones.
+  void restore(Eigen::VectorXf first, Eigen::VectorXf second, long steps);
 
  private:
   AdamConfig config_;

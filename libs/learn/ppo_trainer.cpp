@@ -172,6 +172,10 @@ PpoStats PpoTrainer::update(const RolloutBatch& batch) {
   const Eigen::Index critic_n = critic_.parameter_count();
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
+  // Each update's minibatch order is its own stream, so a resumed run shuffles as the
+  // uninterrupted one did without saving generator state.
+  shuffle_rng_ =
+      Rng(derive_seed(config_.seed, "minibatches", static_cast<std::uint64_t>(iteration_)));
   for (int epoch = 0; epoch < config_.epochs; ++epoch) {
     shuffle(order);
     for (std::size_t k = 0; k < minibatches; ++k) {

@@ -5,6 +5,7 @@
 // `critic_warmup_iterations` updates only the critic learns.
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 
 #include "common/rng.hpp"
 #include "learn/adam.hpp"
@@ -57,6 +58,13 @@ class PpoTrainer {
 
   // For learning-rate schedules (e.g. linear decay), set between updates.
   void set_learning_rates(double actor, double critic);
+
+  // The optimisers' state as bytes, and the way back: with the actor, critic and iteration of a
+  // checkpoint, restore() makes the next update() exactly the one an uninterrupted run would
+  // make. Throws std::invalid_argument for state that does not fit these networks.
+  std::string optimizer_state() const;
+  void restore(const GaussianPolicy& actor, const Mlp& critic, const std::string& optimizer_state,
+               long iteration);
 
   // Critic values of the columns of `observations`.
   Eigen::RowVectorXf values(const Eigen::Ref<const Eigen::MatrixXf>& observations);

@@ -24,6 +24,7 @@ namespace {
 struct Options {
   std::string catalog;
   std::string method = "idm";
+  std::string policy;
   std::string filter;
   std::string config = ECO_DEFAULT_EVAL_CONFIG;
   std::string out;
@@ -49,7 +50,7 @@ std::vector<eco::scenario::ScenarioEntry> select(const Options& o,
 // Worker mode: evaluates the tasks its parent sends on stdin.
 int run_worker(const Options& o, const std::vector<eco::scenario::ScenarioEntry>& scenarios) {
   const auto config = eco::eval::load_eval_config(o.config);
-  eco::eval::ScenarioEvaluator evaluator(config, o.catalog, o.method);
+  eco::eval::ScenarioEvaluator evaluator(config, o.catalog, o.method, o.policy);
   return eco::eval::serve_worker([&](const eco::eval::Task& task) {
     if (task.scenario >= scenarios.size()) throw std::out_of_range("no such scenario index");
     return eco::csv::join_row(
@@ -91,6 +92,7 @@ void run_through_services(const Options& o,
   d.eval_config = std::filesystem::absolute(o.config);
   d.catalog = std::filesystem::absolute(o.catalog);
   d.method = o.method;
+  d.policy_file = o.policy;
   d.domain = 100 + static_cast<int>(::getpid() % 100);
   eco::eval::DdsDeployment deployment(d);
   for (const auto& task : tasks) {
@@ -106,7 +108,9 @@ void run_through_services(const Options& o,
 }
 
 int run_parent(const Options& o, const std::vector<eco::scenario::ScenarioEntry>& scenarios) {
-  eco::eval::load_eval_config(o.config);  // refuse a bad config before starting workers
+  // Refuse a bad config or policy file before starting workers.
+  eco::eval::ScenarioEvaluator(eco::eval::load_eval_config(o.config), o.catalog, o.method,
+                               o.policy);
   const auto out_dir = std::filesystem::absolute(o.out).parent_path();
   std::filesystem::create_directories(out_dir);
   std::vector<eco::eval::Task> tasks;
@@ -122,6 +126,7 @@ int run_parent(const Options& o, const std::vector<eco::scenario::ScenarioEntry>
                                      "--config",
                                      o.config};
   if (!o.filter.empty()) worker.insert(worker.end(), {"--filter", o.filter});
+  if (!o.policy.empty()) worker.insert(worker.end(), {"--policy", o.policy});
 
   const auto start = std::chrono::steady_clock::now();
   std::map<std::pair<std::size_t, int>, std::string> payloads;
@@ -172,7 +177,8 @@ int main(int argc, char** argv) {
   app.add_option("--catalog", o.catalog, "catalog.csv written by eco-scenarios")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_option("--method", o.method, "Method: idm")->capture_default_str();
+  app.add_option("--method", o.method, "Method: idm | nominal | mrtl | mtl")->capture_default_str();
+  app.add_option("--policy", o.policy, "Trained policy file (mrtl, mtl)")->check(CLI::ExistingFile);
   app.add_option("--filter", o.filter,
                  "Conditions on catalog columns, e.g. split=test,penetration=0.2");
   app.add_option("--config", o.config, "Evaluation config (YAML)")

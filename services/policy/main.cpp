@@ -22,8 +22,13 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--vehicle", only, "Serve only this AV (repeatable): an on-board unit");
   app.add_option("--exclude", exclude, "Serve every AV but this one (repeatable)");
-  app.add_option("--method", method, "nominal | idm (overrides the config)")
-      ->check(CLI::IsMember({"nominal", "idm"}));
+  app.add_option("--method", method, "nominal | idm | mrtl | mtl (overrides the config)")
+      ->check(CLI::IsMember({"nominal", "idm", "mrtl", "mtl"}));
+  std::string policy_file, follow_run;
+  app.add_option("--policy", policy_file, "Trained policy file (mrtl, mtl; overrides the config)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--follow-run", follow_run,
+                 "Hot-swap to each new version this training run publishes");
   app.add_option("--profiles", profiles, "Fast DDS XML profiles (overrides the config)");
   app.add_option("--domain", domain, "DDS domain (overrides the config)")
       ->check(CLI::Range(0, 232));
@@ -40,6 +45,8 @@ int main(int argc, char** argv) {
     if (!profiles.empty()) config.dds.profiles = profiles;
     if (domain >= 0) config.dds.domain = domain;
     if (!method.empty()) config.method = method;
+    if (!policy_file.empty()) config.policy_file = policy_file;
+    if (!follow_run.empty()) config.follow_run = follow_run;
     if (spat_wait_ms >= 0) config.spat_wait_ms = spat_wait_ms;
     if (!evaluation.empty()) config.nominal = eco::eval::load_eval_config(evaluation).nominal;
     eco::policy_service::VehicleFilter filter{{only.begin(), only.end()},

@@ -4,6 +4,8 @@
 
 #include "control/nominal_config.hpp"
 #include "dds/topics.hpp"
+#include "learn/policy_file.hpp"
+#include "rl/actor.hpp"
 #include "service/runtime.hpp"
 #include "service/service_config.hpp"
 #include "v2x/convert.hpp"
@@ -26,25 +28,64 @@ PolicyConfig load_policy_config(const std::filesystem::path& file) {
   const config::Section root = config::load_file(file);
   PolicyConfig c;
   c.dds = service::read_dds_options(root, "eco-policy");
-  c.method = root.choice_or("method", {"nominal", "idm"}, "nominal");
+  c.method = root.choice_or("method", {"nominal", "idm", "mrtl", "mtl"}, "nominal");
+  if (root.has("policy_file"))
+    c.policy_file = service::config_relative(root, root.text("policy_file"));
+  c.follow_run = root.text_or("follow_run", "");
   const double step = root.number_or("step_s", {0.05, 2.0}, 0.5);
   c.spat_wait_ms = static_cast<int>(root.integer_or("spat_wait_ms", {0, 10000}, 40));
   c.nominal = control::read_nominal_params(root.section_or_empty("nominal"), step);
+  if ((c.method == "mrtl" || c.method == "mtl") && !root.has("policy_file")) {
+    throw root.error("policy_file", "method " + c.method + " needs a trained policy file");
+  }
   root.reject_unknown_keys();
   return c;
+}
+
+// The configured policy; a learned one from its file, refused if the file holds another kind.
+std::unique_ptr<control::Policy> make_policy(const PolicyConfig& c) {
+  if (c.method == "idm") return std::make_unique<PassThrough>();
+  if (c.method == "nominal") return std::make_unique<control::NominalPolicy>(c.nominal);
+  const learn::PolicyBundle bundle = learn::load_policy_file(c.policy_file);
+  if (bundle.kind != c.method) {
+    throw std::runtime_error(c.policy_file.string() + " holds a " + bundle.kind +
+                             " policy, the config asks for " + c.method);
+  }
+  return std::make_unique<rl::LearnedPolicy>(rl::Actor::from_bundle(bundle, c.nominal),
+                                             static_cast<std::uint32_t>(bundle.policy_version));
 }
 
 PolicyNode::PolicyNode(const PolicyConfig& config, VehicleFilter filter)
     : config_(config),
       filter_(std::move(filter)),
-      policy_(config.method == "idm"
-                  ? std::unique_ptr<control::Policy>(std::make_unique<PassThrough>())
-                  : std::make_unique<control::NominalPolicy>(config.nominal)),
+      policy_(make_policy(config)),
       participant_(config.dds),
       clock_(participant_, dds::topics::kClock),
       perception_(participant_, dds::topics::kPerception),
       spat_(participant_, dds::topics::kSpat),
-      commands_(participant_, dds::topics::kCommand) {}
+      commands_(participant_, dds::topics::kCommand) {
+  if (!config_.follow_run.empty()) weights_.emplace(participant_, dds::topics::kPolicyWeights);
+}
+
+void PolicyNode::absorb_weights() {
+  if (!weights_) return;
+  for (const auto& w : weights_->take()) {
+    if (w.run_id() != config_.follow_run || w.version() <= policy_->version()) continue;
+    const std::string name = "version " + std::to_string(w.version()) + " of run " + w.run_id();
+    try {
+      const auto& bytes = w.policy_file();
+      const learn::PolicyBundle bundle = learn::decode_policy(
+          std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), name);
+      if (bundle.kind != config_.method) throw std::runtime_error("a " + bundle.kind + " policy");
+      policy_ = std::make_unique<rl::LearnedPolicy>(rl::Actor::from_bundle(bundle, config_.nominal),
+                                                    w.version());
+      std::cerr << "eco-policy: now driving with " << name << "\n";
+    } catch (const std::exception& e) {
+      // The last good policy keeps driving.
+      std::cerr << "eco-policy: refused " << name << ": " << e.what() << "\n";
+    }
+  }
+}
 
 void PolicyNode::absorb_inputs() {
   for (const auto& m : spat_.take()) {
@@ -147,6 +188,8 @@ void PolicyNode::run(const std::filesystem::path& health_file) {
       absorb_inputs();
       continue;
     }
+    // New weights take over between ticks, never within one.
+    absorb_weights();
     for (const auto& clock : clock_.take()) serve_tick(clock);
   }
   std::cerr << "eco-policy: sent " << commands_sent_ << " commands to " << vehicles_served_.size()

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -11,6 +12,7 @@
 #include "dds/participant.hpp"
 #include "idl/controlPubSubTypes.h"
 #include "idl/simPubSubTypes.h"
+#include "idl/trainingPubSubTypes.h"
 #include "idl/v2xPubSubTypes.h"
 #include "spat/spat_frame.hpp"
 #include "sumo/av_fleet.hpp"
@@ -19,7 +21,11 @@ namespace eco::policy_service {
 
 struct PolicyConfig {
   dds::ParticipantOptions dds;
-  std::string method = "nominal";
+  std::string method = "nominal";     // nominal | idm | mrtl | mtl
+  std::filesystem::path policy_file;  // the trained policy of mrtl / mtl
+  // A training run whose published versions (eco/train/weights) replace the policy between
+  // ticks as they arrive; empty: the file's policy stays.
+  std::string follow_run;
   control::NominalParams nominal;
   int spat_wait_ms = 40;
 };
@@ -43,6 +49,7 @@ class PolicyNode {
  private:
   void serve_tick(const eco_msgs::sim::Clock& clock);
   void absorb_inputs();
+  void absorb_weights();
 
   PolicyConfig config_;
   VehicleFilter filter_;
@@ -53,6 +60,9 @@ class PolicyNode {
   dds::Reader<eco_msgs::v2x::Spat, eco_msgs::v2x::SpatPubSubType> spat_;
   dds::Writer<eco_msgs::control::ActuationCommand, eco_msgs::control::ActuationCommandPubSubType>
       commands_;
+  std::optional<
+      dds::Reader<eco_msgs::training::PolicyWeights, eco_msgs::training::PolicyWeightsPubSubType>>
+      weights_;
   // Recent SPaT per intersection by tick, and the newest perception per vehicle. Ticks restart
   // with every episode, so both are cleared when the clock's episode changes.
   std::map<std::string, std::map<std::uint64_t, spat::SpatFrame>> recent_spat_;

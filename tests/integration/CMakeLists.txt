@@ -28,3 +28,7 @@ target_compile_definitions(launch_integration_test PRIVATE ECO_LAUNCH="$<TARGET_
                                                            ECO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(launch_integration_test eco-launch)
 gtest_discover_tests(launch_integration_test PROPERTIES LABELS integration TIMEOUT 30 DISCOVERY_TIMEOUT 60)
+
+add_test(NAME training
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/training.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(training PROPERTIES LABELS integration TIMEOUT 300)

@@ -24,3 +24,5 @@ eco_unit_test(learn_test
           learn/policy_file_test.cpp learn/ppo_config_test.cpp learn/ppo_loss_test.cpp
           learn/ppo_trainer_test.cpp learn/rollout_batch_test.cpp
   LIBS eco_learn ZLIB::ZLIB)
+eco_unit_test(rl_test SOURCES rl_test.cpp LIBS eco_rl)
+eco_unit_test(training_test SOURCES training_test.cpp LIBS eco_training)

@@ -1,0 +1,71 @@
+#include "rl/actor.hpp"
+
+#include <stdexcept>
+
+#include "rl/observation.hpp"
+
+namespace eco::rl {
+
+PolicyKind parse_policy_kind(std::string_view text) {
+  if (text == "mrtl") return PolicyKind::mrtl;
+  if (text == "mtl") return PolicyKind::mtl;
+  throw std::invalid_argument("policy kind '" + std::string(text) + "' is not mrtl or mtl");
+}
+
+std::string_view to_string(PolicyKind kind) { return kind == PolicyKind::mrtl ? "mrtl" : "mtl"; }
+
+bool learner_acts(const control::Perception& p) { return p.signal && !p.needs_lane_change; }
+
+Observed observe(const control::Perception& p, const control::NominalParams& params) {
+  Observed o{control::nominal_action(p, params), Eigen::VectorXf(kObservationSize)};
+  encode_observation(p, o.nominal, {o.raw.data(), static_cast<std::size_t>(o.raw.size())});
+  return o;
+}
+
+control::Decision compose(PolicyKind kind, const control::NominalAction& nominal, float output,
+                          double speed_m_s, const control::NominalParams& params) {
+  const double learned = static_cast<double>(output);
+  const double base = kind == PolicyKind::mrtl ? nominal.accel_m_s2 : 0.0;
+  const double accel = control::limit_acceleration(base + learned, speed_m_s, params);
+  return {accel, base, accel - base};
+}
+
+Actor::Actor(PolicyKind kind, learn::GaussianPolicy policy, learn::ObservationNormalizer normalizer,
+             control::NominalParams params)
+    : kind_(kind), policy_(std::move(policy)), normalizer_(std::move(normalizer)), params_(params) {
+  if (policy_.observation_size() != kObservationSize || policy_.action_size() != 1) {
+    throw std::invalid_argument("policy maps " + std::to_string(policy_.observation_size()) +
+                                " inputs to " + std::to_string(policy_.action_size()) +
+                                " outputs; the eco-driving MDP has " +
+                                std::to_string(kObservationSize) + " inputs and 1 output");
+  }
+  if (normalizer_.size() != kObservationSize) {
+    throw std::invalid_argument("observation normaliser of size " +
+                                std::to_string(normalizer_.size()) + ", expected " +
+                                std::to_string(kObservationSize));
+  }
+}
+
+Actor Actor::from_bundle(const learn::PolicyBundle& bundle, control::NominalParams params) {
+  return Actor(parse_policy_kind(bundle.kind), bundle.actor, bundle.normalizer, params);
+}
+
+void Actor::normalize(const Eigen::VectorXf& raw, Eigen::VectorXf& out) const {
+  out.resize(raw.size());
+  normalizer_.normalize(raw, out);
+}
+
+LearnedPolicy::LearnedPolicy(Actor actor, std::uint32_t version)
+    : actor_(std::move(actor)),
+      version_(version),
+      workspace_(actor_.policy().mean_net().make_workspace()) {}
+
+std::optional<control::Decision> LearnedPolicy::decide(const control::Perception& p) {
+  if (!learner_acts(p)) return std::nullopt;
+  const Observed o = observe(p, actor_.nominal_params());
+  actor_.normalize(o.raw, input_);
+  const float out = actor_.policy().mean(input_, workspace_)(0);
+  return compose(actor_.kind(), o.nominal, out, p.speed_m_s, actor_.nominal_params());
+}
+
+}  // namespace eco::rl

@@ -1,0 +1,126 @@
+#include "rl/rollout.hpp"
+
+#include <libsumo/libsumo.h>
+
+#include <set>
+
+#include "rl/observation.hpp"
+#include "sumo/policy_controller.hpp"
+
+namespace eco::rl {
+RolloutCollector::RolloutCollector(const Actor& actor, RewardWeights weights,
+                                   const std::string& av_type, double step_s,
+                                   const emissions::FleetEmissions& emissions,
+                                   std::uint64_t sampler_seed)
+    : actor_(actor),
+      weights_(weights),
+      av_type_(av_type),
+      fleet_(av_type, step_s),
+      emissions_(emissions),
+      emission_group_(emissions.group_of(av_type)),
+      emission_batch_(emissions.make_batch()),
+      noise_(sampler_seed),
+      workspace_(actor.policy().mean_net().make_workspace()),
+      action_(1) {
+  batch_.observation_size = kObservationSize;
+  batch_.action_size = 1;
+}
+
+void RolloutCollector::close(const std::string& id, learn::SegmentEnd end,
+                             const Eigen::VectorXf& final_observation) {
+  const auto it = open_.find(id);
+  if (it == open_.end()) return;
+  Open& o = it->second;
+  for (std::size_t k = 0; k < o.rewards.size(); ++k) {
+    batch_.add_step({o.observations.data() + k * kObservationSize, kObservationSize},
+                    {o.actions.data() + k, 1}, o.log_probs[k], o.rewards[k]);
+  }
+  batch_.end_segment(end, {final_observation.data(), kObservationSize});
+  open_.erase(it);
+}
+
+void RolloutCollector::before_step(double /*time_s*/) {
+  if (!lights_loaded_) {
+    lights_.load();
+    lights_loaded_ = true;
+  }
+  const auto ids = fleet_.controllable();
+  const std::set<std::string> present(ids.begin(), ids.end());
+  // AVs no longer controllable have passed their last signal: their task is over.
+  const Eigen::VectorXf none = Eigen::VectorXf::Zero(kObservationSize);
+  std::vector<std::string> done;
+  for (const auto& [id, o] : open_) {
+    if (!present.contains(id)) done.push_back(id);
+  }
+  for (const auto& id : done) close(id, learn::SegmentEnd::terminal, none);
+  if (ids.empty()) return;
+
+  const auto spat = lights_.spat(tick_++);
+  const double now = libsumo::Simulation::getTime();
+  pending_.clear();
+  for (const auto& id : ids) {
+    const control::Perception p = sumo::perceive_with_spat(id, spat, now);
+    const Observed o = observe(p, actor_.nominal_params());
+    if (!learner_acts(p)) {
+      close(id, learn::SegmentEnd::truncated, o.raw);  // control pauses: bootstrap here
+      fleet_.apply(id, p.speed_m_s, std::nullopt);
+      continue;
+    }
+    actor_.normalize(o.raw, input_);
+    float log_prob = 0.0F;
+    actor_.policy().sample(input_, workspace_, noise_, action_, log_prob);
+    const control::Decision d =
+        compose(actor_.kind(), o.nominal, action_(0), p.speed_m_s, actor_.nominal_params());
+    fleet_.apply(id, p.speed_m_s, d.accel_m_s2);
+    Open& open = open_[id];
+    open.observations.insert(open.observations.end(), o.raw.data(), o.raw.data() + o.raw.size());
+    open.actions.push_back(action_(0));
+    open.log_probs.push_back(log_prob);
+    open.rewards.push_back(0.0F);  // set after the step
+    pending_.push_back({id, p.speed_m_s});
+    ++decisions_;
+  }
+}
+
+void RolloutCollector::after_step() {
+  using libsumo::Vehicle;
+  emission_batch_.clear();
+  std::vector<double> speed(pending_.size());
+  for (std::size_t i = 0; i < pending_.size(); ++i) {
+    const std::string& id = pending_[i].vehicle_id;
+    // A vehicle that left the network within the step keeps its speed and emits nothing more.
+    speed[i] = pending_[i].speed_before;
+    try {
+      speed[i] = Vehicle::getSpeed(id);
+      emission_batch_.add(emission_group_, i, speed[i], Vehicle::getAcceleration(id), 0.0);
+    } catch (const libsumo::TraCIException&) {
+    }
+  }
+  emission_batch_.evaluate();
+  std::vector<double> co2(pending_.size(), 0.0);
+  for (const auto& r : emission_batch_.results()) co2[r.vehicle] = r.co2_g_per_s;
+  for (std::size_t i = 0; i < pending_.size(); ++i) {
+    const double r = weights_.speed * speed[i] + weights_.co2_g * co2[i];
+    open_.at(pending_[i].vehicle_id).rewards.back() = static_cast<float>(r);
+    reward_sum_ += r;
+  }
+  pending_.clear();
+}
+
+learn::RolloutBatch RolloutCollector::finish() {
+  const auto spat = lights_loaded_ ? lights_.spat(tick_) : std::map<std::string, spat::SpatFrame>{};
+  const double now = libsumo::Simulation::getTime();
+  std::vector<std::string> ids;
+  for (const auto& [id, o] : open_) ids.push_back(id);
+  for (const auto& id : ids) {
+    try {
+      const control::Perception p = sumo::perceive_with_spat(id, spat, now);
+      close(id, learn::SegmentEnd::truncated, observe(p, actor_.nominal_params()).raw);
+    } catch (const libsumo::TraCIException&) {
+      close(id, learn::SegmentEnd::terminal, Eigen::VectorXf::Zero(kObservationSize));
+    }
+  }
+  return std::move(batch_);
+}
+
+}  // namespace eco::rl

@@ -1,0 +1,73 @@
+#pragma once
+// One training episode's experience: the AVs sample their actions from the actor's Gaussian
+// (seeded), and each AV's consecutive controlled steps become one segment of the batch with the
+// paper's reward r_i = w_speed · v_i + w_co2 · e_i (e_i in g/s, NeuralMOVES). A segment ends
+// terminal when the AV passes its last signal (its task is done) and truncated where control
+// pauses (a lane change, the signal out of sight) or the episode ends, so the critic bootstraps
+// there. Observations in the batch are raw: the trainer normalises them with the normaliser the
+// actor used, then folds them into the next version's normaliser.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "emissions/fleet_emissions.hpp"
+#include "learn/normal.hpp"
+#include "learn/rollout_batch.hpp"
+#include "rl/actor.hpp"
+#include "sumo/av_fleet.hpp"
+#include "sumo/episode.hpp"
+#include "sumo/traffic_lights.hpp"
+
+namespace eco::rl {
+
+struct RewardWeights {
+  double speed = 1.0;    // per m/s
+  double co2_g = -7.57;  // per g/s of CO2 (the paper's w1)
+};
+
+class RolloutCollector final : public sumo::AvController {
+ public:
+  RolloutCollector(const Actor& actor, RewardWeights weights, const std::string& av_type,
+                   double step_s, const emissions::FleetEmissions& emissions,
+                   std::uint64_t sampler_seed);
+  void before_step(double time_s) override;
+  void after_step() override;
+  // Closes every open segment (truncated at the episode's end) and hands the batch over.
+  learn::RolloutBatch finish();
+
+  long decisions() const { return decisions_; }
+  double reward_sum() const { return reward_sum_; }
+
+ private:
+  struct Open {
+    std::vector<float> observations, actions, log_probs, rewards;
+  };
+  struct Pending {
+    std::string vehicle_id;
+    double speed_before = 0.0;
+  };
+  void close(const std::string& vehicle_id, learn::SegmentEnd end,
+             const Eigen::VectorXf& final_observation);
+
+  const Actor& actor_;
+  RewardWeights weights_;
+  std::string av_type_;
+  sumo::AvFleet fleet_;
+  sumo::TrafficLights lights_;
+  bool lights_loaded_ = false;
+  std::uint64_t tick_ = 0;
+  const emissions::FleetEmissions& emissions_;
+  std::size_t emission_group_;
+  emissions::FleetEmissions::Batch emission_batch_;
+  learn::NormalSampler noise_;
+  learn::MlpWorkspace workspace_;
+  Eigen::VectorXf input_, action_;
+  std::map<std::string, Open> open_;  // ordered: the batch is the same on every run
+  std::vector<Pending> pending_;
+  learn::RolloutBatch batch_;
+  long decisions_ = 0;
+  double reward_sum_ = 0.0;
+};
+
+}  // namespace eco::rl

@@ -1,0 +1,31 @@
+#include "training/rollout_runner.hpp"
+
+namespace eco::training {
+
+RolloutRunner::RolloutRunner(sumo::EpisodeTiming timing, const std::filesystem::path& fleet_config,
+                             rl::RewardWeights reward, std::string av_type)
+    : timing_(timing),
+      reward_(reward),
+      av_type_(std::move(av_type)),
+      emissions_(emissions::FleetEmissions::from_config(fleet_config)) {}
+
+RolloutOutcome RolloutRunner::run(const TaskSpec& task, const rl::Actor& actor,
+                                  std::function<bool()> on_step) {
+  sumo::EpisodeSpec spec;
+  spec.net_file = task.net_file;
+  spec.route_file = task.route_file;
+  spec.approach_edge = task.approach_edge;
+  spec.seed = task.sumo_seed;
+  spec.timing = timing_;
+  spec.on_step = std::move(on_step);
+  rl::RolloutCollector collector(actor, reward_, av_type_, timing_.step_s, emissions_,
+                                 task.sampler_seed);
+  sumo::EpisodeRunner runner(simulation_, emissions_);
+  RolloutOutcome out;
+  out.episode = runner.run(spec, &collector);
+  out.batch = collector.finish();
+  out.decisions = collector.decisions();
+  return out;
+}
+
+}  // namespace eco::training

@@ -1,0 +1,41 @@
+#pragma once
+// A rollout worker's episode: one task run in this process's SUMO with the given actor, its
+// transitions collected for the trainer and its traffic measured as an evaluation would.
+#include <functional>
+
+#include "emissions/fleet_emissions.hpp"
+#include "learn/rollout_batch.hpp"
+#include "rl/actor.hpp"
+#include "rl/rollout.hpp"
+#include "scenario/routes.hpp"
+#include "sumo/episode.hpp"
+#include "sumo/simulation.hpp"
+#include "training/task_plan.hpp"
+
+namespace eco::training {
+
+struct RolloutOutcome {
+  learn::RolloutBatch batch;  // raw observations
+  sumo::EpisodeResult episode;
+  long decisions = 0;
+};
+
+class RolloutRunner {
+ public:
+  // `av_type`: the SUMO vehicle type of the AVs (the generated suites' "av" by default; other
+  // networks name theirs).
+  RolloutRunner(sumo::EpisodeTiming timing, const std::filesystem::path& fleet_config,
+                rl::RewardWeights reward, std::string av_type = scenario::kAvType);
+  // `on_step` runs after every step (a heartbeat); returning false abandons the episode.
+  RolloutOutcome run(const TaskSpec& task, const rl::Actor& actor,
+                     std::function<bool()> on_step = {});
+
+ private:
+  sumo::EpisodeTiming timing_;
+  rl::RewardWeights reward_;
+  std::string av_type_;
+  emissions::FleetEmissions emissions_;
+  sumo::Simulation simulation_;
+};
+
+}  // namespace eco::training

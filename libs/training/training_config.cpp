@@ -1,0 +1,63 @@
+#include "training/training_config.hpp"
+
+#include "common/files.hpp"
+#include "common/rng.hpp"
+#include "config/yaml_section.hpp"
+#include "service/service_config.hpp"
+
+namespace eco::training {
+
+TrainingConfig load_training_config(const std::filesystem::path& file) {
+  const config::Section root = config::load_file(file);
+  TrainingConfig c;
+  c.source = std::filesystem::absolute(file);
+  c.text = read_text_file(file);
+  c.run_id = root.text("run_id");
+  if (c.run_id.empty() || c.run_id.find_first_of("/\\ \t\n") != std::string::npos) {
+    throw root.error("run_id", "must be a non-empty name without spaces or slashes");
+  }
+  c.kind = rl::parse_policy_kind(root.choice("method", {"mrtl", "mtl"}));
+  c.seed = static_cast<std::uint64_t>(root.integer("seed", {0, 9.0e15}));
+  c.penetration = root.number("penetration", {0.0, 1.0});
+  c.iterations = static_cast<int>(root.integer("iterations", {1, 100000}));
+  c.episodes_per_iteration = static_cast<int>(root.integer("episodes_per_iteration", {1, 1024}));
+  c.checkpoint_every = static_cast<int>(root.integer_or("checkpoint_every", {1, 100000}, 10));
+
+  const std::string evaluation = root.text("evaluation");
+  c.evaluation = eval::load_eval_config(service::config_relative(root, evaluation));
+  const config::Section episode = root.section_or_empty("episode");
+  c.evaluation.timing.horizon_s =
+      episode.number_or("horizon_s", {10.0, 100000.0}, c.evaluation.timing.horizon_s);
+  episode.reject_unknown_keys();
+
+  const config::Section reward = root.section_or_empty("reward");
+  c.reward.speed = reward.number_or("speed", {-100.0, 100.0}, c.reward.speed);
+  c.reward.co2_g = reward.number_or("co2_g", {-1000.0, 1000.0}, c.reward.co2_g);
+  c.reward_scale = reward.number_or("scale", {1e-6, 1e6}, c.reward_scale);
+  reward.reject_unknown_keys();
+
+  // PPO hyperparameters inline, or shared by several runs in a file of their own.
+  if (root.has("ppo") == root.has("ppo_file")) {
+    throw root.error("ppo", "give either a ppo: section or a ppo_file:, exactly one");
+  }
+  const config::Section ppo =
+      root.has("ppo")
+          ? root.section("ppo")
+          : config::load_file(service::config_relative(root, root.text("ppo_file"))).section("ppo");
+  if (ppo.has("seed")) throw ppo.error("seed", "the run's seed is the top-level seed: key");
+  c.ppo = learn::read_ppo_config(ppo);
+  c.ppo.seed = derive_seed(c.seed, "ppo");
+
+  const config::Section workers = root.section_or_empty("workers");
+  c.workers.local = static_cast<int>(workers.integer_or("local", {0, 256}, c.workers.local));
+  c.workers.timeout_s = workers.number_or("timeout_s", {1.0, 3600.0}, c.workers.timeout_s);
+  c.workers.chunk_floats =
+      static_cast<int>(workers.integer_or("chunk_floats", {1000, 1000000}, c.workers.chunk_floats));
+  workers.reject_unknown_keys();
+
+  c.dds = service::read_dds_options(root, "eco-trainer");
+  root.reject_unknown_keys();
+  return c;
+}
+
+}  // namespace eco::training

@@ -1,0 +1,5 @@
+add_executable(eco-trainer trainer_main.cpp trainer_node.cpp training_log.cpp)
+target_link_libraries(eco-trainer PRIVATE eco_training eco_launch eco_service CLI11::CLI11)
+add_executable(eco-rollout-worker worker_main.cpp worker_node.cpp rollout_bench.cpp)
+target_link_libraries(eco-rollout-worker PRIVATE eco_training eco_service CLI11::CLI11)
+install(TARGETS eco-trainer eco-rollout-worker)

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# The trainer and its rollout workers as real processes over loopback DDS:
+#   1. a run completes and writes its policy, log and checkpoints;
+#   2. a run whose trainer is killed -9 after a checkpoint and then resumed ends with exactly the
+#      policy of the uninterrupted run (same seed);
+#   3. a rollout worker killed -9 mid-run is replaced, its task reassigned, and training still
+#      ends with the same policy (batches do not depend on which worker ran what);
+#   4. bad input (a malformed config, a catalog without training scenarios) is refused.
+set -euo pipefail
+build="$1"
+src="$2"
+trainer="$build/services/trainer/eco-trainer"
+work="$(mktemp -d)"
+trap 'pkill -9 -f "eco-rollout-worker --config $work" 2>/dev/null || true; [ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
+domain=$((150 + $$ % 50))
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$build/services/scenarios/eco-scenarios" generate --suite "$src/tests/integration/data/tiny.yaml" \
+  --out "$work/suite" --jobs 2 --quiet >/dev/null
+cp "$src/tests/integration/data/training-tiny.yaml" "$work/tiny.yaml"
+sed -i "s|\.\./\.\./\.\./|$src/|" "$work/tiny.yaml"
+sed -i 's/^iterations: 3/iterations: 4/' "$work/tiny.yaml"
+# `exec` so that `run ... &` leaves $! the trainer itself, not a subshell around it.
+run() { exec "$trainer" --config "$work/tiny.yaml" --catalog "$work/suite/catalog.csv" --domain "$domain" "$@"; }
+run_with() { exec "$trainer" --catalog "$work/suite/catalog.csv" --domain "$domain" "$@"; }
+
+echo "== 1. uninterrupted run"
+(run --out "$work/a") > "$work/a.log" 2>&1 || { cat "$work/a.log"; fail "training run failed"; }
+cat "$work/a.log"
+[ -s "$work/a/policy.eco" ] || fail "no policy file"
+[ "$(grep -c '^iter ' "$work/a.log")" -eq 4 ] || fail "expected 4 progress lines"
+[ "$(wc -l < "$work/a/training_log.csv")" -eq 5 ] || fail "expected a header and 4 CSV rows"
+[ "$(cat "$work/a/checkpoints/latest")" = "iter-000004" ] || fail "latest checkpoint is not 4"
+
+echo "== 2. trainer killed -9 after its second checkpoint, then resumed"
+run --out "$work/b" > "$work/b1.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+  [ "$(cat "$work/b/checkpoints/latest" 2>/dev/null)" = "iter-000002" ] && break
+  sleep 0.05
+done
+kill -9 "$pid"
+wait "$pid" 2>/dev/null || true
+[ -f "$work/b/policy.eco" ] && fail "the killed run finished before it was killed"
+grep -q '^iter    0/4' "$work/b1.log" || fail "the killed run did not train"
+(run --out "$work/b" --resume) > "$work/b2.log" 2>&1 || { cat "$work/b2.log"; fail "resume failed"; }
+cat "$work/b2.log"
+grep -q 'resumed tiny from' "$work/b2.log" || fail "did not resume from the checkpoint"
+grep -q '^iter    0/4' "$work/b2.log" && fail "the resumed run repeated iteration 0"
+cmp "$work/a/policy.eco" "$work/b/policy.eco" || fail "resumed policy differs from the uninterrupted one"
+[ "$(wc -l < "$work/b/training_log.csv")" -eq 5 ] || fail "resumed CSV does not read as one run"
+
+echo "== 3. a rollout worker killed -9 mid-run"
+run --out "$work/c" > "$work/c.log" 2>&1 &
+pid=$!
+victim=""
+for _ in $(seq 1 600); do
+  victim="$(pgrep -f "worker-id tiny-local-0" || true)"
+  [ -n "$victim" ] && grep -q 'joined' "$work/c.log" 2>/dev/null && break
+  sleep 0.05
+done
+[ -n "$victim" ] || fail "no local worker to kill"
+kill -9 $victim
+wait "$pid" || { cat "$work/c.log"; fail "training did not survive a worker's death"; }
+cat "$work/c.log"
+grep -q 'local worker tiny-local-0 exited (signal 9); starting a replacement' "$work/c.log" ||
+  fail "the worker's death was not reported"
+cmp "$work/a/policy.eco" "$work/c/policy.eco" || fail "a worker's death changed the result"
+
+echo "== 4. bad input"
+printf 'run_id: x\nmethod: ppo\n' > "$work/bad.yaml"
+if (run_with --config "$work/bad.yaml" --out "$work/d") > "$work/d.log" 2>&1; then fail "bad config accepted"; fi
+grep -q 'method' "$work/d.log" || { cat "$work/d.log"; fail "the error does not name the key"; }
+sed 's/^penetration: 0.2/penetration: 1.0/' "$work/tiny.yaml" > "$work/p100.yaml"
+if (run_with --config "$work/p100.yaml" --out "$work/e") > "$work/e.log" 2>&1; then fail "empty training split accepted"; fi
+grep -q 'no training scenario at penetration 1' "$work/e.log" || { cat "$work/e.log"; fail "unclear error"; }
+echo "training: all checks passed"

@@ -1,0 +1,135 @@
+// The eco-driving MDP's pieces that do not need SUMO: the observation layout, how a network
+// output becomes a command for MRTL and MTL, and the deterministic learned policy.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "learn/ppo_trainer.hpp"
+#include "rl/actor.hpp"
+#include "rl/observation.hpp"
+
+namespace eco {
+namespace {
+
+control::Perception approaching(double v, double d) {
+  control::Perception p;
+  p.speed_m_s = v;
+  p.speed_limit_m_s = 15.0;
+  p.distance_to_stop_line_m = d;
+  p.lane_length_m = 250.0;
+  p.signal = spat::MovementTiming{spat::LinkColour::red, 20.0, 27.0, 20.0};
+  p.cycle = spat::CycleContext{60.0, 27.0, 30.0, 2};
+  return p;
+}
+
+float feature(const Eigen::VectorXf& obs, std::string_view name) {
+  for (int i = 0; i < rl::kObservationSize; ++i) {
+    if (rl::kObservationFeatures[static_cast<std::size_t>(i)] == name) return obs(i);
+  }
+  throw std::out_of_range(std::string(name));
+}
+
+TEST(Observation, ScalesFeaturesAndFlagsAbsentNeighbours) {
+  control::Perception p = approaching(7.5, 125.0);
+  p.leader = control::Neighbour{25.0, 3.0};
+  const auto o = rl::observe(p, control::NominalParams{});
+  ASSERT_EQ(o.raw.size(), rl::kObservationSize);
+  EXPECT_FLOAT_EQ(feature(o.raw, "speed"), 0.5F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "distance_to_stop_line"), 0.5F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "leader_present"), 1.0F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "leader_gap"), 0.1F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "leader_speed"), 0.2F);
+  // An absent follower reads as far away at the ego's speed.
+  EXPECT_FLOAT_EQ(feature(o.raw, "follower_present"), 0.0F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "follower_gap"), 2.0F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "follower_speed"), 0.5F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "signal_red"), 1.0F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "signal_green"), 0.0F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "time_to_green"), 20.0F / 60.0F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "cycle_green"), 27.0F / 60.0F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "green_stages"), 0.5F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "nominal_glides"), 1.0F);  // 125 m in 16.7 s < 20 s to green
+}
+
+TEST(Observation, StaysFiniteForInfiniteTimesAndMissingSpat) {
+  control::Perception p = approaching(0.0, 3000.0);
+  p.signal = spat::MovementTiming{spat::LinkColour::red, std::numeric_limits<double>::infinity(),
+                                  std::numeric_limits<double>::infinity(),
+                                  std::numeric_limits<double>::infinity()};
+  p.cycle.reset();
+  const auto o = rl::observe(p, control::NominalParams{});
+  EXPECT_TRUE(o.raw.allFinite());
+  EXPECT_FLOAT_EQ(feature(o.raw, "distance_to_stop_line"), 2.0F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "time_to_green"), 2.0F);
+  p.signal.reset();
+  const auto blind = rl::observe(p, control::NominalParams{});
+  EXPECT_FLOAT_EQ(feature(blind.raw, "signal_unknown"), 1.0F);
+  EXPECT_FALSE(rl::learner_acts(p));
+}
+
+TEST(Actor, MrtlAddsTheResidualToTheNominalWithinTheLimits) {
+  const control::NominalParams params;
+  control::NominalAction nominal;
+  nominal.accel_m_s2 = -1.0;
+  const auto d = rl::compose(rl::PolicyKind::mrtl, nominal, 0.5F, 10.0, params);
+  EXPECT_DOUBLE_EQ(d.accel_m_s2, -0.5);
+  EXPECT_DOUBLE_EQ(d.nominal_m_s2, -1.0);
+  EXPECT_DOUBLE_EQ(d.residual_m_s2, 0.5);
+  // Beyond the limits the residual is what was applied, not what was asked.
+  const auto hard = rl::compose(rl::PolicyKind::mrtl, nominal, -9.0F, 10.0, params);
+  EXPECT_DOUBLE_EQ(hard.accel_m_s2, -params.max_decel_m_s2);
+  EXPECT_DOUBLE_EQ(hard.residual_m_s2, -params.max_decel_m_s2 + 1.0);
+  const auto mtl = rl::compose(rl::PolicyKind::mtl, nominal, 0.5F, 10.0, params);
+  EXPECT_DOUBLE_EQ(mtl.accel_m_s2, 0.5);
+  EXPECT_DOUBLE_EQ(mtl.nominal_m_s2, 0.0);
+  const auto nan = rl::compose(rl::PolicyKind::mtl, nominal, NAN, 10.0, params);
+  EXPECT_DOUBLE_EQ(nan.accel_m_s2, -params.max_decel_m_s2);
+}
+
+TEST(Actor, UntrainedMrtlDrivesExactlyAsTheNominalAndMtlDoesNot) {
+  learn::PpoConfig ppo;
+  ppo.actor_hidden = {16, 16};
+  ppo.critic_hidden = {16};
+  ppo.zero_init_last_actor_layer = true;
+  const control::NominalParams params;
+  rl::LearnedPolicy mrtl(
+      rl::Actor(rl::PolicyKind::mrtl, learn::make_actor(ppo, rl::kObservationSize, 1),
+                learn::ObservationNormalizer(rl::kObservationSize), params),
+      7);
+  EXPECT_EQ(mrtl.name(), "mrtl");
+  EXPECT_EQ(mrtl.version(), 7u);
+  for (double v : {2.0, 8.0, 12.0}) {
+    for (double d : {20.0, 80.0, 200.0}) {
+      const auto p = approaching(v, d);
+      const auto decision = mrtl.decide(p);
+      ASSERT_TRUE(decision.has_value());
+      EXPECT_DOUBLE_EQ(decision->accel_m_s2, control::nominal_action(p, params).accel_m_s2);
+      EXPECT_DOUBLE_EQ(decision->residual_m_s2, 0.0);
+    }
+  }
+  control::Perception lane_change = approaching(8.0, 80.0);
+  lane_change.needs_lane_change = true;
+  EXPECT_FALSE(mrtl.decide(lane_change).has_value());  // left to the driver model
+
+  ppo.zero_init_last_actor_layer = false;
+  rl::LearnedPolicy mtl(
+      rl::Actor(rl::PolicyKind::mtl, learn::make_actor(ppo, rl::kObservationSize, 1),
+                learn::ObservationNormalizer(rl::kObservationSize), params),
+      0);
+  const auto a = mtl.decide(approaching(8.0, 80.0));
+  ASSERT_TRUE(a.has_value());
+  EXPECT_EQ(a->nominal_m_s2, 0.0);
+}
+
+TEST(Actor, RefusesANetworkOfTheWrongShape) {
+  learn::PpoConfig ppo;
+  ppo.actor_hidden = {8};
+  EXPECT_THROW(rl::Actor(rl::PolicyKind::mrtl, learn::make_actor(ppo, 5, 1),
+                         learn::ObservationNormalizer(5), {}),
+               std::invalid_argument);
+  EXPECT_THROW(rl::parse_policy_kind("ppo"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace eco

@@ -1,0 +1,116 @@
+// The trainer's bookkeeping without processes: which episodes an iteration draws, and how
+// transitions travel in chunks and are refused when they do not fit.
+#include <gtest/gtest.h>
+
+#include "rl/observation.hpp"
+#include "training/task_plan.hpp"
+#include "training/wire.hpp"
+
+namespace eco {
+namespace {
+
+std::vector<scenario::ScenarioEntry> catalog() {
+  std::vector<scenario::ScenarioEntry> out;
+  for (int i = 0; i < 20; ++i) {
+    for (double p : {0.2, 1.0}) {
+      scenario::ScenarioEntry e;
+      e.context.id = "a" + std::to_string(i);
+      e.penetration = p;
+      e.scenario_id = scenario::scenario_id(e.context.id, p);
+      e.split = i % 5 == 0 ? "test" : "train";
+      e.net_file = "/n/" + e.context.id + ".net.xml";
+      e.route_file = "/r/" + e.scenario_id + ".rou.xml";
+      out.push_back(e);
+    }
+  }
+  return out;
+}
+
+TEST(TaskPlan, DrawsOnlyTrainingScenariosOfItsPenetrationDeterministically) {
+  const training::TaskPlan plan(catalog(), 0.2, 42, 6);
+  EXPECT_EQ(plan.scenario_count(), 16u);
+  const auto a = plan.iteration(3);
+  const auto b = training::TaskPlan(catalog(), 0.2, 42, 6).iteration(3);
+  ASSERT_EQ(a.size(), 6u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].scenario_id, b[i].scenario_id);
+    EXPECT_EQ(a[i].sumo_seed, b[i].sumo_seed);
+    EXPECT_EQ(a[i].sampler_seed, b[i].sampler_seed);
+    EXPECT_EQ(a[i].task_id, 3u * 6u + i);
+    EXPECT_EQ(a[i].version, 3u);
+    EXPECT_NE(a[i].scenario_id.find("-p20"), std::string::npos);
+    const int index = std::stoi(a[i].scenario_id.substr(1));
+    EXPECT_NE(index % 5, 0) << a[i].scenario_id << " is a test scenario";
+  }
+  // Other iterations and seeds draw differently.
+  EXPECT_NE(plan.iteration(4)[0].sampler_seed, a[0].sampler_seed);
+  EXPECT_THROW(training::TaskPlan(catalog(), 0.5, 1, 1), std::runtime_error);
+}
+
+training::TaskResult result(std::size_t steps) {
+  training::TaskResult r;
+  r.task_id = 9;
+  r.version = 2;
+  r.worker_id = "w";
+  r.batch.observation_size = rl::kObservationSize;
+  r.batch.action_size = 1;
+  std::vector<float> obs(rl::kObservationSize);
+  for (std::size_t k = 0; k < steps; ++k) {
+    for (int i = 0; i < rl::kObservationSize; ++i) obs[static_cast<std::size_t>(i)] = k + 0.01F * i;
+    const float a = 0.1F * k;
+    r.batch.add_step(obs, {&a, 1}, -0.5F, 3.0F + k);
+    if (k % 7 == 6) r.batch.end_segment(learn::SegmentEnd::terminal, obs);
+  }
+  r.batch.end_segment(learn::SegmentEnd::truncated, obs);
+  r.summary = {123.0, 9.5, 700.0, 800, 150, 1.5};
+  return r;
+}
+
+TEST(Wire, TransitionsSurviveChunkingInAnyOrder) {
+  const auto sent = result(40);
+  auto chunks = training::chunk_messages("run", sent, 1000);
+  ASSERT_GT(chunks.size(), 1u);
+  std::reverse(chunks.begin(), chunks.end());
+  training::ChunkAssembler assembler("run");
+  std::optional<training::TaskResult> got;
+  for (const auto& c : chunks) {
+    EXPECT_FALSE(got.has_value());
+    got = assembler.add(c, 2);
+  }
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->task_id, 9u);
+  EXPECT_EQ(got->batch.observations, sent.batch.observations);
+  EXPECT_EQ(got->batch.rewards, sent.batch.rewards);
+  EXPECT_EQ(got->batch.segments.size(), sent.batch.segments.size());
+  EXPECT_EQ(got->summary.env_steps, 800u);
+  EXPECT_DOUBLE_EQ(got->summary.co2_g_per_vehicle, 123.0);
+}
+
+TEST(Wire, RefusesOtherRunsStaleVersionsAndBrokenChunks) {
+  auto chunks = training::chunk_messages("run", result(10), 100);
+  training::ChunkAssembler assembler("run");
+  EXPECT_THROW(assembler.add(chunks[0], 3), training::WireError);  // stale version
+  training::ChunkAssembler other("another-run");
+  EXPECT_THROW(other.add(chunks[0], 2), training::WireError);
+  auto bad = chunks[0];
+  bad.chunk(bad.chunk_count());
+  EXPECT_THROW(assembler.add(bad, 2), training::WireError);
+  // A corrupted payload is refused when the task completes, with the task named.
+  auto corrupt = training::chunk_messages("run", result(3), 100000);
+  ASSERT_EQ(corrupt.size(), 1u);
+  corrupt[0].data()[2] = 1e9F;  // observation size
+  try {
+    assembler.add(corrupt[0], 2);
+    FAIL() << "a corrupt batch was accepted";
+  } catch (const training::WireError& e) {
+    EXPECT_NE(std::string(e.what()).find("task 9"), std::string::npos) << e.what();
+  }
+  // Partial chunks of a dead worker are forgotten: its restart starts the set again.
+  EXPECT_FALSE(assembler.add(chunks[0], 2).has_value());
+  assembler.drop(9, "w");
+  for (std::size_t k = 1; k < chunks.size(); ++k) EXPECT_FALSE(assembler.add(chunks[k], 2));
+  EXPECT_TRUE(assembler.add(chunks[0], 2).has_value());
+}
+
+}  // namespace
+}  // namespace eco
