@@ -22,6 +22,7 @@ packages=(
   libfastrtps-dev fastddsgen fastdds-tools
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  iproute2
 )
 
 as_root() {

@@ -32,3 +32,7 @@ gtest_discover_tests(launch_integration_test PROPERTIES LABELS integration TIMEO
 add_test(NAME training
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/training.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(training PROPERTIES LABELS integration TIMEOUT 300)
+
+add_test(NAME training_netns
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/training_netns.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(training_netns PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77)
