@@ -9,6 +9,8 @@
 #                           default suite, printing their tables
 #   deploy/eco.sh test      install + build, then every test (ctest)
 #   deploy/eco.sh bench     install + build, then the benchmarks (full suite: slow)
+#   deploy/eco.sh train     install + build, then the paper suite and the four trained policies
+#                           (MRTL and MTL at 20 % and 100 %) into configs/policies/<run>/
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -70,6 +72,23 @@ test_all() {
   (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 900)
 }
 
+paper_suite() {
+  "$build/services/scenarios/eco-scenarios" generate --suite "$root/configs/scenarios/paper.yaml" \
+    --out "$root/out/scenarios/paper" --jobs "$jobs" --quiet
+}
+
+# Each run resumes where an interrupted one stopped; the result lands beside its config and log.
+train() {
+  paper_suite
+  for run in ${ECO_TRAIN_RUNS:-mrtl-p20 mrtl-p100 mtl-p20 mtl-p100}; do
+    "$build/services/trainer/eco-trainer" --config "$root/configs/training/$run.yaml" \
+      --catalog "$root/out/scenarios/paper/catalog.csv" --out "$root/out/training/$run" --resume
+    mkdir -p "$root/configs/policies/$run"
+    cp "$root/out/training/$run/policy.eco" "$root/out/training/$run/training_log.csv" \
+      "$root/configs/policies/$run/"
+  done
+}
+
 bench() {
   "$root/tests/bench/eval_baseline_bench.sh" "$build" "${ECO_BENCH_SUITE:-$root/configs/scenarios/paper.yaml}"
   "$root/tests/bench/deployment_bench.sh" "$build"
@@ -82,5 +101,6 @@ case "${1:-}" in
   eval) install; build; evaluate ;;
   test) install; build; test_all ;;
   bench) install; build; bench ;;
-  *) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+  train) install; build; train ;;
+  *) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
 esac

@@ -32,6 +32,27 @@ cat "$work/a.log"
 [ "$(wc -l < "$work/a/training_log.csv")" -eq 5 ] || fail "expected a header and 4 CSV rows"
 [ "$(cat "$work/a/checkpoints/latest")" = "iter-000004" ] || fail "latest checkpoint is not 4"
 
+echo "== 1b. the trained policy drives the same in process and through eco-policy over DDS"
+short="$src/tests/integration/data/short.yaml"
+for t in inprocess dds; do
+  "$build/services/eval/eco-eval" --catalog "$work/suite/catalog.csv" --method mrtl \
+    --policy "$work/a/policy.eco" --config "$short" --filter scenario_id=a0001-p20 \
+    --transport "$t" --out "$work/eval-$t.csv" --quiet > /dev/null
+done
+python3 - "$work/eval-inprocess.csv" "$work/eval-dds.csv" <<'PY' || fail "MRTL in process and over DDS differ"
+import csv, sys
+a, b = (next(csv.DictReader(open(f))) for f in sys.argv[1:3])
+assert a["method"] == "mrtl" and int(a["vehicles_counted"]) > 0, a
+for k in ("trajectory_digest", "vehicles_counted", "throughput_veh"):
+    assert a[k] == b[k], (k, a[k], b[k])
+assert abs(float(a["co2_g_per_veh"]) - float(b["co2_g_per_veh"])) <= 1e-9 * float(a["co2_g_per_veh"])
+PY
+if "$build/services/eval/eco-eval" --catalog "$work/suite/catalog.csv" --method mtl \
+  --policy "$work/a/policy.eco" --config "$short" --out "$work/x.csv" --quiet > "$work/x.log" 2>&1; then
+  fail "an MRTL policy file was accepted for --method mtl"
+fi
+grep -q 'holds a mrtl policy' "$work/x.log" || { cat "$work/x.log"; fail "unclear refusal"; }
+
 echo "== 2. trainer killed -9 after its second checkpoint, then resumed"
 run --out "$work/b" > "$work/b1.log" 2>&1 &
 pid=$!
