@@ -17,13 +17,13 @@ RolloutCollector::RolloutCollector(const Actor& actor, RewardWeights weights,
       av_type_(av_type),
       fleet_(av_type, step_s),
       emissions_(emissions),
-      emission_group_(emissions.group_of(av_type)),
       emission_batch_(emissions.make_batch()),
       noise_(sampler_seed),
       workspace_(actor.policy().mean_net().make_workspace()),
       action_(1) {
   batch_.observation_size = kObservationSize;
   batch_.action_size = 1;
+  emissions_.group_of(av_type);  // an AV type the fleet file cannot price is refused up front
 }
 
 void RolloutCollector::close(const std::string& id, learn::SegmentEnd end,
@@ -82,27 +82,70 @@ void RolloutCollector::before_step(double /*time_s*/) {
   }
 }
 
-void RolloutCollector::after_step() {
+std::size_t RolloutCollector::emission_group(const std::string& id) {
+  const auto it = emission_group_of_.find(id);
+  if (it != emission_group_of_.end()) return it->second;
+  const std::size_t g = emissions_.group_of(libsumo::Vehicle::getTypeID(id));
+  emission_group_of_.emplace(id, g);
+  return g;
+}
+
+std::vector<double> RolloutCollector::step_rewards(const std::vector<std::string>& ids,
+                                                   const std::vector<double>& fallback_speed) {
   using libsumo::Vehicle;
   emission_batch_.clear();
-  std::vector<double> speed(pending_.size());
-  for (std::size_t i = 0; i < pending_.size(); ++i) {
-    const std::string& id = pending_[i].vehicle_id;
+  std::vector<double> speed(fallback_speed);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
     // A vehicle that left the network within the step keeps its speed and emits nothing more.
-    speed[i] = pending_[i].speed_before;
     try {
-      speed[i] = Vehicle::getSpeed(id);
-      emission_batch_.add(emission_group_, i, speed[i], Vehicle::getAcceleration(id), 0.0);
+      speed[i] = Vehicle::getSpeed(ids[i]);
+      emission_batch_.add(emission_group(ids[i]), i, speed[i], Vehicle::getAcceleration(ids[i]),
+                          0.0);
     } catch (const libsumo::TraCIException&) {
     }
   }
   emission_batch_.evaluate();
-  std::vector<double> co2(pending_.size(), 0.0);
+  std::vector<double> co2(ids.size(), 0.0);
   for (const auto& r : emission_batch_.results()) co2[r.vehicle] = r.co2_g_per_s;
-  for (std::size_t i = 0; i < pending_.size(); ++i) {
-    const double r = weights_.speed * speed[i] + weights_.co2_g * co2[i];
-    open_.at(pending_[i].vehicle_id).rewards.back() = static_cast<float>(r);
-    reward_sum_ += r;
+  std::vector<double> rewards(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    rewards[i] = weights_.speed * speed[i] + weights_.co2_g * co2[i];
+  }
+  return rewards;
+}
+
+void RolloutCollector::after_step() {
+  std::vector<std::string> ids;
+  std::vector<double> speeds;
+  for (const auto& p : pending_) {
+    ids.push_back(p.vehicle_id);
+    speeds.push_back(p.speed_before);
+  }
+  std::vector<double> rewards = step_rewards(ids, speeds);
+  if (weights_.credit == RewardCredit::lane) {
+    // Each lane's mean over every vehicle on it, computed once per lane.
+    std::map<std::string, double> lane_mean;
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      std::string lane;
+      try {
+        lane = libsumo::Vehicle::getLaneID(ids[i]);
+      } catch (const libsumo::TraCIException&) {
+        continue;  // left the network: its own reward stands
+      }
+      auto it = lane_mean.find(lane);
+      if (it == lane_mean.end()) {
+        const std::vector<std::string> on_lane = libsumo::Lane::getLastStepVehicleIDs(lane);
+        const std::vector<double> r = step_rewards(on_lane, std::vector<double>(on_lane.size()));
+        double sum = 0.0;
+        for (const double x : r) sum += x;
+        it = lane_mean.emplace(lane, r.empty() ? rewards[i] : sum / r.size()).first;
+      }
+      rewards[i] = it->second;
+    }
+  }
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    open_.at(ids[i]).rewards.back() = static_cast<float>(rewards[i]);
+    reward_sum_ += rewards[i];
   }
   pending_.clear();
 }

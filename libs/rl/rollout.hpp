@@ -21,9 +21,16 @@
 
 namespace eco::rl {
 
+// Whose driving an AV's reward measures. ego: its own (the paper's r_i). lane: the mean of
+// r_j over every vehicle on its lane at that step, humans included (the "fleet reward" of the
+// authors' IntersectionZoo benchmark): an AV is charged for the stops and accelerations it causes
+// behind it, which the ego reward leaves out.
+enum class RewardCredit { ego, lane };
+
 struct RewardWeights {
   double speed = 1.0;    // per m/s
   double co2_g = -7.57;  // per g/s of CO2 (the paper's w1)
+  RewardCredit credit = RewardCredit::ego;
 };
 
 class RolloutCollector final : public sumo::AvController {
@@ -49,6 +56,10 @@ class RolloutCollector final : public sumo::AvController {
   };
   void close(const std::string& vehicle_id, learn::SegmentEnd end,
              const Eigen::VectorXf& final_observation);
+  std::size_t emission_group(const std::string& vehicle_id);
+  // r_j of each vehicle listed, in order: speed and CO2 at the end of the step.
+  std::vector<double> step_rewards(const std::vector<std::string>& vehicle_ids,
+                                   const std::vector<double>& fallback_speed);
 
   const Actor& actor_;
   RewardWeights weights_;
@@ -58,13 +69,13 @@ class RolloutCollector final : public sumo::AvController {
   bool lights_loaded_ = false;
   std::uint64_t tick_ = 0;
   const emissions::FleetEmissions& emissions_;
-  std::size_t emission_group_;
   emissions::FleetEmissions::Batch emission_batch_;
   learn::NormalSampler noise_;
   learn::MlpWorkspace workspace_;
   Eigen::VectorXf input_, action_;
   std::map<std::string, Open> open_;  // ordered: the batch is the same on every run
   std::vector<Pending> pending_;
+  std::map<std::string, std::size_t> emission_group_of_;  // vehicle → batch group, by its type
   learn::RolloutBatch batch_;
   long decisions_ = 0;
   double reward_sum_ = 0.0;

@@ -34,6 +34,9 @@ TrainingConfig load_training_config(const std::filesystem::path& file) {
   c.reward.speed = reward.number_or("speed", {-100.0, 100.0}, c.reward.speed);
   c.reward.co2_g = reward.number_or("co2_g", {-1000.0, 1000.0}, c.reward.co2_g);
   c.reward_scale = reward.number_or("scale", {1e-6, 1e6}, c.reward_scale);
+  c.reward.credit = reward.choice_or("credit", {"ego", "lane"}, "ego") == "lane"
+                        ? rl::RewardCredit::lane
+                        : rl::RewardCredit::ego;
   reward.reject_unknown_keys();
 
   // PPO hyperparameters inline, or shared by several runs in a file of their own.
