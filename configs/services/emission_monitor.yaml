@@ -19,3 +19,14 @@ silence_timeout_s: 10   # [0.5, 3600] wall seconds without data before open trip
 db_path: out/emission_monitor.sqlite
 # normal: a commit survives the monitor being killed, not a power loss; full: fsync every commit.
 sqlite_synchronous: normal
+
+# The live dashboard (README, "Dashboard"): the page, JSON endpoints, a live event stream and
+# Prometheus /metrics over HTTP. --http-port overrides the port (and enables it).
+http:
+  enabled: true
+  bind: 127.0.0.1     # an address literal; 0.0.0.0 or :: serves every interface
+  port: 8787          # [0, 65535]; 0: any free port (the address is printed on stderr)
+  max_streams: 8      # [1, 64] live streams (browser tabs) at once; more get 503
+  # An eco-eval result CSV (relative to this file) whose idm rows give the reference line of
+  # their scenario; leave it out when there is none.
+  # idm_baseline: ../../out/results/smoke-idm.csv

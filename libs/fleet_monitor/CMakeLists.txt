@@ -9,8 +9,11 @@ add_library(
   emission_store.cpp
   fleet_monitor.cpp
   fleet_totals.cpp
+  live_board.cpp
   rejection_log.cpp
   sample_check.cpp
+  series.cpp
+  service_health.cpp
   sqlite_db.cpp
   telemetry.cpp
   tick_assembler.cpp

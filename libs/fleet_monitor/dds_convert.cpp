@@ -43,6 +43,11 @@ TickClock from_dds(const eco_msgs::sim::Clock& c) {
   return {c.simulation_id(), c.episode_id(), c.tick(), c.time_s(), c.step_s()};
 }
 
+LockstepCounts lockstep_of(const eco_msgs::sim::Clock& c) {
+  return {c.episode_id(), c.tick(), c.commands_applied(), c.commands_missed(),
+          c.commands_stale_spat()};
+}
+
 std::optional<EpisodeNotice> from_dds(const eco_msgs::sim::EpisodeEvent& e) {
   EpisodeNotice n;
   switch (e.kind()) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "fleet_monitor/fleet_monitor.hpp"
+#include "fleet_monitor/service_health.hpp"
 #include "idl/fleet.h"
 #include "idl/sim.h"
 #include "idl/v2x.h"
@@ -12,6 +13,7 @@ namespace eco::fleet_monitor {
 
 VehicleSample from_dds(const eco_msgs::v2x::VehicleState& state);
 TickClock from_dds(const eco_msgs::sim::Clock& clock);
+LockstepCounts lockstep_of(const eco_msgs::sim::Clock& clock);
 // Nothing for an event kind outside the enumeration (a corrupt or newer sample).
 std::optional<EpisodeNotice> from_dds(const eco_msgs::sim::EpisodeEvent& event);
 

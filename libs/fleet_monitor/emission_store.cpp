@@ -101,6 +101,27 @@ CREATE TABLE windows(
   PRIMARY KEY(episode_id, window_index, scope, name));
 )sql";
 
+// Version 2: the time series the dashboard draws, one row per report period and class
+// (name: all, av, human) with the lockstep's command counts of the same tick.
+constexpr const char* kSeriesSchema = R"sql(
+CREATE TABLE series(
+  episode_id TEXT NOT NULL REFERENCES episodes(episode_id),
+  tick INTEGER NOT NULL,
+  name TEXT NOT NULL CHECK(name IN ('all', 'av', 'human')),
+  time_s REAL NOT NULL,
+  co2_g REAL NOT NULL,                    -- cumulative over the episode
+  co2_rate_g_per_s REAL NOT NULL,
+  vehicles_in_network INTEGER NOT NULL,
+  vehicles_finished INTEGER NOT NULL,
+  mean_speed_m_s REAL NOT NULL,
+  whole_trips INTEGER NOT NULL,           -- trips with partial = 0 so far, and their CO2
+  whole_trip_co2_g REAL NOT NULL,
+  commands_applied INTEGER NOT NULL,      -- cumulative, as the simulator's clock says
+  commands_missed INTEGER NOT NULL,       -- AV-ticks that fell back
+  commands_stale_spat INTEGER NOT NULL,
+  PRIMARY KEY(episode_id, tick, name));
+)sql";
+
 std::string_view synchronous_pragma(Synchronous s) {
   return s == Synchronous::full ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL";
 }
@@ -113,6 +134,29 @@ void bind_totals(Statement& st, int first, const GroupTotals& g) {
       .bind(first + 4, static_cast<std::int64_t>(g.vehicles_in_network))
       .bind(first + 5, static_cast<std::int64_t>(g.vehicles_finished))
       .bind(first + 6, g.mean_speed_m_s);
+}
+
+// The episodes columns read_record expects, first in a SELECT.
+constexpr const char* kEpisodeColumns =
+    "episodes.episode_id, scenario_id, seed, status, observed_from_start, resumptions, "
+    "first_tick, last_tick, first_time_s, last_time_s";
+
+EpisodeRecord read_record(const Statement& st) {
+  EpisodeRecord r;
+  r.episode_id = st.column_text(0);
+  r.scenario_id = st.column_text(1);
+  if (!st.column_is_null(2)) r.seed = st.column_int(2);
+  const std::string status = st.column_text(3);
+  const auto parsed = episode_status_from_string(status);
+  if (!parsed) throw StoreError("episode '" + r.episode_id + "' has an unknown status " + status);
+  r.status = *parsed;
+  r.observed_from_start = st.column_int(4) != 0;
+  r.resumptions = static_cast<std::uint32_t>(st.column_int(5));
+  r.first_tick = static_cast<std::uint64_t>(st.column_int(6));
+  r.last_tick = static_cast<std::uint64_t>(st.column_int(7));
+  r.first_time_s = st.column_double(8);
+  r.last_time_s = st.column_double(9);
+  return r;
 }
 
 GroupTotals read_totals(const Statement& st, int first) {
@@ -193,8 +237,9 @@ void EmissionStore::create_or_check_schema() {
     throw StoreError(db_.file().string() +
                      " holds tables but no schema_version: not an emission monitor database");
   }
-  // Version 0 → 1 is the creation; later versions add their migrations here, each a step.
-  db_.execute(kSchema);
+  // Version 0 → 1 is the creation; each later version is one step from the one before.
+  if (version < 1) db_.execute(kSchema);
+  if (version < 2) db_.execute(kSeriesSchema);
   db_.execute("INSERT INTO schema_version(version, applied_at) VALUES(" +
               std::to_string(kSchemaVersion) + ", " + kNow + ")");
   tx.commit();
@@ -243,6 +288,12 @@ INSERT INTO windows(episode_id, window_index, scope, name, start_s, end_s, obser
                     trips_finished, mean_speed_m_s, run_id)
 VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16)
 ON CONFLICT(episode_id, window_index, scope, name) DO NOTHING)sql"));
+  insert_series_.emplace(db_.prepare(R"sql(
+INSERT OR REPLACE INTO series(episode_id, tick, name, time_s, co2_g, co2_rate_g_per_s,
+                              vehicles_in_network, vehicles_finished, mean_speed_m_s, whole_trips,
+                              whole_trip_co2_g, commands_applied, commands_missed,
+                              commands_stale_spat)
+VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14))sql"));
   end_episode_.emplace(db_.prepare(std::string(R"sql(
 UPDATE episodes SET status = ?2, updated_at = )sql") +
                                    kNow + R"sql(
@@ -356,26 +407,100 @@ WriteResult EmissionStore::write(const MonitorOutput& out, std::int64_t run_id) 
 }
 
 std::optional<EpisodeRecord> EmissionStore::episode(const std::string& episode_id) {
-  Statement st = db_.prepare(
-      "SELECT scenario_id, seed, status, observed_from_start, resumptions, first_tick, last_tick, "
-      "first_time_s, last_time_s FROM episodes WHERE episode_id = ?1");
+  Statement st = db_.prepare(std::string("SELECT ") + kEpisodeColumns +
+                             " FROM episodes WHERE episode_id = ?1");
   st.bind(1, episode_id);
   if (!st.step()) return std::nullopt;
-  EpisodeRecord r;
-  r.episode_id = episode_id;
-  r.scenario_id = st.column_text(0);
-  if (!st.column_is_null(1)) r.seed = st.column_int(1);
-  const std::string status = st.column_text(2);
-  const auto parsed = episode_status_from_string(status);
-  if (!parsed) throw StoreError("episode '" + episode_id + "' has an unknown status " + status);
-  r.status = *parsed;
-  r.observed_from_start = st.column_int(3) != 0;
-  r.resumptions = static_cast<std::uint32_t>(st.column_int(4));
-  r.first_tick = static_cast<std::uint64_t>(st.column_int(5));
-  r.last_tick = static_cast<std::uint64_t>(st.column_int(6));
-  r.first_time_s = st.column_double(7);
-  r.last_time_s = st.column_double(8);
-  return r;
+  return read_record(st);
+}
+
+std::vector<EpisodeListing> EmissionStore::episodes(std::size_t limit) {
+  Statement st = db_.prepare(std::string("SELECT ") + kEpisodeColumns +
+                             ", episodes.updated_at, coalesce(t.co2_g, 0) FROM episodes "
+                             "LEFT JOIN episode_totals t ON t.episode_id = episodes.episode_id "
+                             "AND t.scope = 'fleet' AND t.name = 'all' "
+                             "ORDER BY episodes.updated_at DESC, episodes.episode_id LIMIT ?1");
+  st.bind(1, static_cast<std::int64_t>(limit));
+  std::vector<EpisodeListing> out;
+  while (st.step()) {
+    out.push_back({read_record(st), st.column_text(10), st.column_double(11)});
+  }
+  return out;
+}
+
+WholeTripTally EmissionStore::whole_trips(const std::string& episode_id) {
+  Statement st = db_.prepare(
+      "SELECT is_av, count(*), sum(co2_g) FROM trips WHERE episode_id = ?1 AND partial = 0 "
+      "GROUP BY is_av");
+  st.bind(1, episode_id);
+  WholeTripTally out;
+  while (st.step()) {
+    out[st.column_int(0) != 0 ? VehicleKind::av : VehicleKind::human] = {
+        static_cast<std::uint64_t>(st.column_int(1)), st.column_double(2)};
+  }
+  return out;
+}
+
+void EmissionStore::append(const SeriesPoint& p) {
+  if (p.episode_id.empty()) return;
+  Transaction tx(db_);
+  Statement& st = *insert_series_;
+  for (const auto& [name, c] : p.classes) {
+    st.bind(1, p.episode_id)
+        .bind(2, static_cast<std::int64_t>(p.tick))
+        .bind(3, name)
+        .bind(4, p.time_s)
+        .bind(5, c.co2_g)
+        .bind(6, c.co2_rate_g_per_s)
+        .bind(7, static_cast<std::int64_t>(c.vehicles_in_network))
+        .bind(8, static_cast<std::int64_t>(c.vehicles_finished))
+        .bind(9, c.mean_speed_m_s)
+        .bind(10, static_cast<std::int64_t>(c.whole_trips))
+        .bind(11, c.whole_trip_co2_g)
+        .bind(12, static_cast<std::int64_t>(p.commands_applied))
+        .bind(13, static_cast<std::int64_t>(p.commands_missed))
+        .bind(14, static_cast<std::int64_t>(p.commands_stale_spat));
+    st.run();
+  }
+  tx.commit();
+}
+
+std::vector<SeriesPoint> EmissionStore::series(const std::string& episode_id,
+                                               std::optional<std::uint64_t> after_tick) {
+  Statement st = db_.prepare(
+      "SELECT tick, name, time_s, co2_g, co2_rate_g_per_s, vehicles_in_network, "
+      "vehicles_finished, mean_speed_m_s, whole_trips, whole_trip_co2_g, commands_applied, "
+      "commands_missed, commands_stale_spat FROM series WHERE episode_id = ?1 "
+      "AND (?2 IS NULL OR tick > ?2) ORDER BY tick, name");
+  st.bind(1, episode_id);
+  if (after_tick) {
+    st.bind(2, static_cast<std::int64_t>(*after_tick));
+  } else {
+    st.bind_null(2);
+  }
+  std::vector<SeriesPoint> out;
+  while (st.step()) {
+    const auto tick = static_cast<std::uint64_t>(st.column_int(0));
+    if (out.empty() || out.back().tick != tick) {
+      SeriesPoint p;
+      p.episode_id = episode_id;
+      p.tick = tick;
+      p.time_s = st.column_double(2);
+      p.commands_applied = static_cast<std::uint64_t>(st.column_int(10));
+      p.commands_missed = static_cast<std::uint64_t>(st.column_int(11));
+      p.commands_stale_spat = static_cast<std::uint64_t>(st.column_int(12));
+      out.push_back(std::move(p));
+    }
+    ClassPoint& c = out.back().classes[st.column_text(1)];
+    c.co2_g = st.column_double(3);
+    c.co2_rate_g_per_s = st.column_double(4);
+    c.vehicles_in_network = static_cast<std::uint64_t>(st.column_int(5));
+    c.vehicles_finished = static_cast<std::uint64_t>(st.column_int(6));
+    c.mean_speed_m_s = st.column_double(7);
+    c.whole_trips = static_cast<std::uint64_t>(st.column_int(8));
+    c.whole_trip_co2_g = st.column_double(9);
+  }
+  return out;
 }
 
 std::vector<Trip> EmissionStore::trips(const std::string& episode_id) {

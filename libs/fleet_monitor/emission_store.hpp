@@ -11,6 +11,7 @@
 
 #include "fleet_monitor/episode_record.hpp"
 #include "fleet_monitor/fleet_monitor.hpp"
+#include "fleet_monitor/series.hpp"
 #include "fleet_monitor/sqlite_db.hpp"
 
 namespace eco::fleet_monitor {
@@ -42,6 +43,14 @@ struct StoredWindow {
   GroupTotals totals;
 };
 
+// An episode as the dashboard lists past runs: its row, when it was last written (UTC) and its
+// fleet CO2 so far.
+struct EpisodeListing {
+  EpisodeRecord record;
+  std::string updated_at;
+  double co2_g = 0.0;
+};
+
 struct WriteResult {
   std::size_t trips_inserted = 0;
   std::vector<Trip> duplicate_trips;  // already in the database: kept as they were
@@ -49,7 +58,7 @@ struct WriteResult {
 
 class EmissionStore : public EpisodeHistory {
  public:
-  static constexpr int kSchemaVersion = 1;
+  static constexpr int kSchemaVersion = 2;
 
   EmissionStore(const std::filesystem::path& file, StoreOptions options = {});
   ~EmissionStore() override;
@@ -65,6 +74,16 @@ class EmissionStore : public EpisodeHistory {
   // are reported on stderr and answered with nothing: the monitor then records the episode as
   // if new, and the unique keys still keep rows from being duplicated.
   std::optional<EpisodeResume> find(const std::string& episode_id) override;
+
+  // One series point (its own transaction); a point of an episode without a row is refused by
+  // the foreign key (StoreError). A point of a tick stored already replaces it.
+  void append(const SeriesPoint& point);
+  // Its points in tick order; with `after_tick`, only the later ones.
+  std::vector<SeriesPoint> series(const std::string& episode_id,
+                                  std::optional<std::uint64_t> after_tick = std::nullopt);
+  // Newest first (by the last write).
+  std::vector<EpisodeListing> episodes(std::size_t limit);
+  WholeTripTally whole_trips(const std::string& episode_id);
 
   // Reading back, for tests and tools.
   std::optional<EpisodeRecord> episode(const std::string& episode_id);
@@ -86,6 +105,7 @@ class EmissionStore : public EpisodeHistory {
   std::optional<Statement> upsert_totals_;
   std::optional<Statement> insert_trip_;
   std::optional<Statement> insert_window_;
+  std::optional<Statement> insert_series_;
   std::optional<Statement> end_episode_;
 };
 

@@ -1,10 +1,37 @@
 #include "fleet_monitor/monitor_config.hpp"
 
+#include <arpa/inet.h>
+
 #include "config/yaml_section.hpp"
 #include "service/service_config.hpp"
 
 namespace eco::fleet_monitor {
 namespace {
+
+DashboardConfig read_http(const config::Section& http) {
+  DashboardConfig d;
+  d.enabled = http.boolean_or("enabled", d.enabled);
+  d.bind = http.text_or("bind", d.bind);
+  unsigned char address[sizeof(in6_addr)];
+  if (::inet_pton(AF_INET, d.bind.c_str(), address) != 1 &&
+      ::inet_pton(AF_INET6, d.bind.c_str(), address) != 1) {
+    throw http.error("bind", "expected an IPv4 or IPv6 address such as 127.0.0.1, got '" +
+                                 d.bind + "'");
+  }
+  d.port = static_cast<int>(http.integer_or("port", {0, 65535}, d.port));
+  d.max_streams = static_cast<std::size_t>(
+      http.integer_or("max_streams", {1, 64}, static_cast<long>(d.max_streams)));
+  if (http.has("idm_baseline")) {
+    const std::string file = http.text("idm_baseline");
+    if (file.empty()) throw http.error("idm_baseline", "expected a file path");
+    d.idm_baseline = service::config_relative(http, file).lexically_normal();
+    if (!std::filesystem::is_regular_file(d.idm_baseline)) {
+      throw http.error("idm_baseline", "file " + d.idm_baseline.string() + " does not exist");
+    }
+  }
+  http.reject_unknown_keys();
+  return d;
+}
 
 MonitorConfig read(const config::Section& root) {
   MonitorConfig c;
@@ -24,6 +51,7 @@ MonitorConfig read(const config::Section& root) {
   c.synchronous = root.choice_or("sqlite_synchronous", {"normal", "full"}, "normal") == "full"
                       ? Synchronous::full
                       : Synchronous::normal;
+  c.http = read_http(root.section_or_empty("http"));
   root.reject_unknown_keys();
   return c;
 }

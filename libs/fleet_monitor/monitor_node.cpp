@@ -44,7 +44,14 @@ MonitorNode::MonitorNode(NodeOptions options)
       states_(participant_, dds::topics::kVehicleState),
       reports_(participant_, dds::topics::kEmissionReport),
       trips_(participant_, dds::topics::kTrip),
+      watch_(options_.config.monitor_id, {{"simulator", dds::topics::kClock},
+                                          {"spat", dds::topics::kSpat},
+                                          {"policy", dds::topics::kCommand}}),
       terminal_(::isatty(STDOUT_FILENO) != 0) {
+  if (options_.board != nullptr) {
+    spat_.emplace(participant_, dds::topics::kSpat);
+    commands_.emplace(participant_, dds::topics::kCommand);
+  }
   std::cerr << "eco-emission-monitor: monitor '" << options_.config.monitor_id << "' on DDS domain "
             << options_.config.dds.domain << ", database " << options_.config.db_path.string()
             << " (run " << run_id_ << "), fleet " << options_.config.fleet_config.string() << "\n";
@@ -75,6 +82,7 @@ void MonitorNode::run(const std::function<bool()>& stop) {
       }
       const MonitorSnapshot snapshot = monitor_.snapshot();
       publish_report(snapshot, false);
+      record_point(snapshot, now);
       if (!options_.quiet) print_summary(snapshot);
     }
     // Healthy: the loop runs and the database takes what it is given. beat() writes at most
@@ -102,6 +110,9 @@ void MonitorNode::poll(WallTime now) {
   // state reader by the time that is read.
   auto clocks = clocks_.take();
   auto states = states_.take();
+  watch_.heard("simulator", clocks.size(), now);
+  for (const auto& c : clocks) watch_.on_clock(lockstep_of(c));
+  watch_peers(now);
   if (!matched_) matched_ = clocks_.matched() > 0 && states_.matched() > 0;
   if (matched_) {
     for (const auto& c : clocks) monitor_.on_clock(from_dds(c), now);
@@ -143,7 +154,10 @@ void MonitorNode::persist(MonitorOutput output, WallTime now) {
       const auto scenario = scenario_of_.find(t.episode_id);
       trips_.write(to_trip_record(t, scenario == scenario_of_.end() ? "" : scenario->second));
     }
-    for (const auto& report : next.final_reports) publish_report(report, true);
+    for (const auto& report : next.final_reports) {
+      publish_report(report, true);
+      record_point(report, now);
+    }
     unsaved_.pop_front();
   }
 }
@@ -151,6 +165,40 @@ void MonitorNode::persist(MonitorOutput output, WallTime now) {
 void MonitorNode::publish_report(const MonitorSnapshot& snapshot, bool final_report) {
   const bool matched = clocks_.matched() > 0 && states_.matched() > 0;
   reports_.write(to_report(snapshot, options_.config.monitor_id, final_report, matched));
+}
+
+void MonitorNode::watch_peers(WallTime now) {
+  if (!spat_ || !commands_) return;
+  watch_.heard("spat", spat_->take().size(), now);
+  const auto commands = commands_->take();
+  watch_.heard("policy", commands.size(), now);
+  if (!commands.empty()) {
+    watch_.on_command(commands.back().policy(), commands.back().policy_version());
+  }
+}
+
+void MonitorNode::record_point(const MonitorSnapshot& snapshot, WallTime now) {
+  SeriesPoint point;
+  if (!snapshot.episode_id.empty()) {
+    try {
+      point = series_point(snapshot, store_.whole_trips(snapshot.episode_id),
+                           watch_.lockstep().counts);
+      store_.append(point);
+    } catch (const StoreError& e) {
+      // The chart of a past run misses a point; the live one still gets it.
+      log_.warn("cannot save the series point", e.what(), now);
+    }
+  }
+  if (options_.board == nullptr) return;
+  watch_.matched("simulator", clocks_.matched());
+  watch_.matched("spat", spat_->matched());
+  watch_.matched("policy", commands_->matched());
+  LiveFrame frame;
+  frame.snapshot = snapshot;
+  frame.point = std::move(point);
+  frame.services = watch_.services(now);
+  frame.lockstep = watch_.lockstep();
+  options_.board->publish(std::move(frame));
 }
 
 void MonitorNode::print_summary(const MonitorSnapshot& s) {
@@ -200,6 +248,7 @@ void MonitorNode::shutdown() {
   }
   const MonitorSnapshot last = monitor_.snapshot();
   publish_report(last, true);
+  record_point(last, now);
   if (!options_.quiet) print_summary(last);
   // write() sent the samples already (synchronous publication); this only gives a lost
   // packet a chance to be repaired. Acknowledgements ride on heartbeats, which come every few

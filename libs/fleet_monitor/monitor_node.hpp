@@ -17,8 +17,10 @@
 #include "fleet_monitor/emission_rates.hpp"
 #include "fleet_monitor/emission_store.hpp"
 #include "fleet_monitor/fleet_monitor.hpp"
+#include "fleet_monitor/live_board.hpp"
 #include "fleet_monitor/monitor_config.hpp"
 #include "fleet_monitor/rejection_log.hpp"
+#include "idl/controlPubSubTypes.h"
 #include "idl/fleetPubSubTypes.h"
 #include "idl/simPubSubTypes.h"
 #include "idl/v2xPubSubTypes.h"
@@ -30,6 +32,9 @@ struct NodeOptions {
   MonitorConfig config;               // with the command line's overrides applied
   std::filesystem::path health_file;  // empty: none
   bool quiet = false;                 // no summary line
+  // Where the dashboard's frames go, one per report period; null: no dashboard, and then the
+  // SPaT and command topics (the other services' heartbeats) are not read either.
+  LiveBoard* board = nullptr;
 };
 
 class MonitorNode {
@@ -49,6 +54,9 @@ class MonitorNode {
   void persist(MonitorOutput output, WallTime now);
   void publish_report(const MonitorSnapshot& snapshot, bool final_report);
   void print_summary(const MonitorSnapshot& snapshot);
+  // The series point of `snapshot` into the database and, with a board, the frame to it.
+  void record_point(const MonitorSnapshot& snapshot, WallTime now);
+  void watch_peers(WallTime now);
   void shutdown();
 
   NodeOptions options_;
@@ -66,6 +74,12 @@ class MonitorNode {
   dds::Reader<eco_msgs::v2x::VehicleState, eco_msgs::v2x::VehicleStatePubSubType> states_;
   AckedWriter<eco_msgs::fleet::EmissionReport, eco_msgs::fleet::EmissionReportPubSubType> reports_;
   AckedWriter<eco_msgs::fleet::TripRecord, eco_msgs::fleet::TripRecordPubSubType> trips_;
+  // Heartbeats of the SPaT broadcaster and the policies, with a dashboard only.
+  std::optional<dds::Reader<eco_msgs::v2x::Spat, eco_msgs::v2x::SpatPubSubType>> spat_;
+  std::optional<dds::Reader<eco_msgs::control::ActuationCommand,
+                            eco_msgs::control::ActuationCommandPubSubType>>
+      commands_;
+  HealthWatch watch_;
 
   // Ticks count only once both tick readers matched a writer: before, a clock may arrive
   // without the states written just before it, and its vehicles would seem to depart later.

@@ -126,6 +126,9 @@ void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, do
   clock.tick(tick_);
   clock.time_s(now);
   clock.step_s(config_.evaluation.timing.step_s);
+  clock.commands_applied(counts_.applied);
+  clock.commands_missed(counts_.missed);
+  clock.commands_stale_spat(counts_.stale_spat);
   for (const auto& a : avs) {
     perception_.write(v2x::to_message(a, tick_, now));
     clock.avs().push_back(a.vehicle_id);
