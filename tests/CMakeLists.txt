@@ -1,5 +1,6 @@
 add_subdirectory(unit)
 add_subdirectory(integration)
+add_subdirectory(browser)
 if(ECO_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

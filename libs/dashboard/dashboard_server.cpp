@@ -55,8 +55,8 @@ std::optional<long> integer_parameter(const httplib::Request& req, const std::st
   long value = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || value < min || value > max) {
-    error = "parameter '" + name + "' must be a whole number from " + std::to_string(min) +
-            " to " + std::to_string(max) + ", got '" + text + "'";
+    error = "parameter '" + name + "' must be a whole number from " + std::to_string(min) + " to " +
+            std::to_string(max) + ", got '" + text + "'";
   }
   return value;
 }
@@ -67,8 +67,8 @@ std::optional<std::string> bad_episode_id(const std::string& id) {
     return "an episode id has 1 to " + std::to_string(kMaxEpisodeIdLength) + " characters";
   }
   for (const unsigned char c : id) {
-    if (std::isalnum(c) == 0 && std::string_view("._-:@+").find(static_cast<char>(c)) ==
-                                    std::string_view::npos) {
+    if (std::isalnum(c) == 0 &&
+        std::string_view("._-:@+").find(static_cast<char>(c)) == std::string_view::npos) {
       return "an episode id has letters, digits and . _ - : @ + only";
     }
   }
@@ -88,8 +88,7 @@ class DashboardServer::Routes {
     s.Get("/api/live", [this](const auto& req, auto& res) { live(req, res); });
     s.Get("/api/events", [this](const auto& req, auto& res) { events(req, res); });
     s.Get("/api/episodes", [this](const auto& req, auto& res) { episodes(req, res); });
-    s.Get(R"(/api/episodes/([^/]+))",
-          [this](const auto& req, auto& res) { episode(req, res); });
+    s.Get(R"(/api/episodes/([^/]+))", [this](const auto& req, auto& res) { episode(req, res); });
     s.Get(R"(/api/episodes/([^/]+)/series)",
           [this](const auto& req, auto& res) { series(req, res); });
     s.Get("/metrics", [this](const auto& req, auto& res) { metrics(req, res); });
@@ -180,7 +179,8 @@ class DashboardServer::Routes {
         integer_parameter(req, "after_tick", 0, std::numeric_limits<long>::max(), error);
     if (!error.empty()) return send_error(res, 400, error);
     with_store(res, [&](fm::EmissionStore& store) {
-      if (!store.episode(id)) return send_error(res, 404, "no episode '" + id + "' in the database");
+      if (!store.episode(id))
+        return send_error(res, 404, "no episode '" + id + "' in the database");
       std::optional<std::uint64_t> from;
       if (after) from = static_cast<std::uint64_t>(*after);
       send_json(res, series_json(id, store.series(id, from)));

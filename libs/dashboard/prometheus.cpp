@@ -113,7 +113,8 @@ std::string metrics_text(const fm::FramePtr& frame, const StreamStats& streams) 
   };
   for (const Gauge& g : gauges) {
     m.family(g.name, "gauge", g.help);
-    for (const auto& [name, c] : frame->point.classes) m.sample(g.name, label("class", name), g.get(c));
+    for (const auto& [name, c] : frame->point.classes)
+      m.sample(g.name, label("class", name), g.get(c));
   }
   m.family("eco_lockstep_commands_applied", "gauge", "AV-ticks with a valid command, episode");
   m.sample("eco_lockstep_commands_applied", "", static_cast<double>(l.counts.applied));

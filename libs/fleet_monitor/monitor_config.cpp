@@ -15,8 +15,8 @@ DashboardConfig read_http(const config::Section& http) {
   unsigned char address[sizeof(in6_addr)];
   if (::inet_pton(AF_INET, d.bind.c_str(), address) != 1 &&
       ::inet_pton(AF_INET6, d.bind.c_str(), address) != 1) {
-    throw http.error("bind", "expected an IPv4 or IPv6 address such as 127.0.0.1, got '" +
-                                 d.bind + "'");
+    throw http.error("bind",
+                     "expected an IPv4 or IPv6 address such as 127.0.0.1, got '" + d.bind + "'");
   }
   d.port = static_cast<int>(http.integer_or("port", {0, 65535}, d.port));
   d.max_streams = static_cast<std::size_t>(

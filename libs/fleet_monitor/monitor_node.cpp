@@ -181,8 +181,8 @@ void MonitorNode::record_point(const MonitorSnapshot& snapshot, WallTime now) {
   SeriesPoint point;
   if (!snapshot.episode_id.empty()) {
     try {
-      point = series_point(snapshot, store_.whole_trips(snapshot.episode_id),
-                           watch_.lockstep().counts);
+      point =
+          series_point(snapshot, store_.whole_trips(snapshot.episode_id), watch_.lockstep().counts);
       store_.append(point);
     } catch (const StoreError& e) {
       // The chart of a past run misses a point; the live one still gets it.

@@ -48,8 +48,8 @@ std::vector<ServiceStatus> HealthWatch::services(WallTime now) const {
   std::vector<ServiceStatus> out;
   out.push_back({self_, "", true, 0, 0.0, 0});
   for (const auto& w : watched_) {
-    ServiceStatus s{w.service.name, w.service.topic, w.writers > 0, w.writers, std::nullopt,
-                    w.samples};
+    ServiceStatus s{w.service.name, w.service.topic, w.writers > 0,
+                    w.writers,      std::nullopt,    w.samples};
     if (w.last) s.last_seen_s = std::chrono::duration<double>(now - *w.last).count();
     out.push_back(std::move(s));
   }

@@ -5,7 +5,7 @@
 //
 //   eco-emission-monitor --config configs/services/emission_monitor.yaml [--db PATH]
 //       [--profiles configs/dds/loopback.xml] [--domain N] [--health-file PATH] [--quiet]
-//       [--http-port N]
+//       [--http-port N] [--idm-baseline RESULTS.csv]
 //
 // With `http.enabled` in the config it serves the live dashboard (libs/dashboard) and prints its
 // address on stderr.
@@ -51,6 +51,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 232));
   app.add_option("--health-file", health_file, "Rewritten every second while healthy");
   app.add_flag("--quiet", quiet, "No live summary line on stdout");
+  std::string idm_baseline;
+  app.add_option("--idm-baseline", idm_baseline,
+                 "eco-eval result CSV with idm rows (overrides http.idm_baseline)")
+      ->check(CLI::ExistingFile);
   int http_port = -1;
   app.add_option("--http-port", http_port,
                  "Dashboard port (overrides http.port; 0: any free port); enables the dashboard")
@@ -74,6 +78,7 @@ int main(int argc, char** argv) {
     http.enabled = true;
     http.port = http_port;
   }
+  if (!idm_baseline.empty()) http.idm_baseline = idm_baseline;
   eco::dashboard::IdmBaselines baselines;
   try {
     if (http.enabled && !http.idm_baseline.empty()) {

@@ -55,7 +55,9 @@ function setChart(chart, xs, columns) {
   chart.el.dataset.latestTime = last;
   chart.el.dataset.points = xs.length;
   CLASSES.forEach((c, i) => {
-    chart.el.dataset[`${c.key}Points`] = columns[i].filter((v) => v !== null && v !== undefined).length;
+    const values = columns[i].filter((v) => v !== null && v !== undefined);
+    chart.el.dataset[`${c.key}Points`] = values.length;
+    chart.el.dataset[`${c.key}Max`] = values.length ? Math.max(...values) : '';
   });
 }
 
