@@ -44,11 +44,14 @@ x-health: &health
   start_period: 5s
 
 services:
+  # Serves the dashboard on 127.0.0.1:${ECO_DASHBOARD_PORT:-8787} (host network: no port mapping
+  # needed; http.bind in its config to serve other hosts).
   emission-monitor:
     <<: *service
     command: [eco-emission-monitor, --config, configs/services/emission_monitor.yaml,
               --db, /var/lib/eco/emissions.sqlite,
-              --health-file, /run/eco/emission-monitor.health]
+              --health-file, /run/eco/emission-monitor.health,
+              --http-port, "${ECO_DASHBOARD_PORT:-8787}"]
     volumes:
       - emissions:/var/lib/eco
     healthcheck:
@@ -58,7 +61,8 @@ services:
     x-native:
       command: [eco-emission-monitor, --config, configs/services/emission_monitor.yaml,
                 --db, out/emissions.sqlite,
-                --health-file, out/run/emission-monitor.health]
+                --health-file, out/run/emission-monitor.health,
+                --http-port, "${ECO_DASHBOARD_PORT:-8787}"]
       healthcheck:
         test: ["CMD-SHELL", "test -n \"$$(find out/run/emission-monitor.health -newermt '-3 seconds' 2>/dev/null)\""]
 

@@ -4,7 +4,8 @@
 #   deploy/eco.sh build     configure and build with CMake preset $ECO_PRESET (default release)
 #   deploy/eco.sh run       install + build, then the main job: the V2X deployment (simulator,
 #                           SPaT, nominal policy, emission monitor over DDS) on the default
-#                           scenario at 20 % AV penetration, with the live emission summary
+#                           scenario at 20 % AV penetration, with the live emission summary and
+#                           the web dashboard (its address is printed first)
 #   deploy/eco.sh eval      install + build, then IDM and the nominal controller evaluated on the
 #                           default suite, printing their tables
 #   deploy/eco.sh test      install + build, then every test (ctest)
@@ -22,7 +23,12 @@ packages=(
   libfastrtps-dev fastddsgen fastdds-tools
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libcpp-httplib-dev
+  chromium
 )
+# npm runs the browser test's driver: Debian's unless a Node.js with its own npm is installed
+# already (NodeSource's nodejs conflicts with Debian's npm).
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
@@ -38,6 +44,14 @@ install() {
     as_root apt-get update -qq
     as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
   fi
+  # The browser test's driver (playwright-core, exact version in the lock file), not a browser:
+  # it drives Debian's /usr/bin/chromium. Absent where only this script was copied (the image).
+  local npm_dir="$root/tests/browser"
+  if [ -f "$npm_dir/package-lock.json" ] &&
+     { [ ! -f "$npm_dir/node_modules/.package-lock.json" ] ||
+       [ "$npm_dir/package-lock.json" -nt "$npm_dir/node_modules/.package-lock.json" ]; }; then
+    (cd "$npm_dir" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
 }
 
 build() {
@@ -52,9 +66,15 @@ smoke_suite() {
 
 run() {
   smoke_suite
+  local set=(--set "simulator.realtime=${ECO_REALTIME:-10}")
+  # The IDM reference line, once `deploy/eco.sh eval` has made it.
+  if [ -f "$root/out/results/smoke-idm.csv" ]; then
+    set+=(--set "emission-monitor.idm-baseline=out/results/smoke-idm.csv")
+  fi
+  echo "dashboard: http://127.0.0.1:${ECO_DASHBOARD_PORT:-8787}/ (live while the episode runs)"
   # Paced (ECO_REALTIME times real time) so the live summary can be followed; 0 runs flat out.
   ECO_BUILD_DIR="build/$preset" "$build/services/launch/eco-launch" --file "$root/deploy/compose.yaml" \
-    up --exit-with simulator --set "simulator.realtime=${ECO_REALTIME:-10}"
+    up --exit-with simulator "${set[@]}"
 }
 
 evaluate() {

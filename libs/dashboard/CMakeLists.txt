@@ -2,7 +2,7 @@
 # shared library: its pkg-config flags must match how that was compiled) on its own threads, JSON and Prometheus views of the monitor's live frames and of its SQLite log, and the
 # page itself, compiled in from services/emission_monitor/web.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 
 set(web_dir ${CMAKE_SOURCE_DIR}/services/emission_monitor/web)
 file(GLOB_RECURSE web_files CONFIGURE_DEPENDS ${web_dir}/*)

@@ -13,7 +13,8 @@ set_tests_properties(dds_deployment PROPERTIES LABELS integration TIMEOUT 600)
 
 # The real eco-emission-monitor process on real DDS (loopback), fed by a test publisher.
 add_executable(emission_monitor_test emission_monitor_test.cpp)
-target_link_libraries(emission_monitor_test PRIVATE eco_fleet_monitor_node GTest::gtest_main)
+target_link_libraries(emission_monitor_test PRIVATE eco_fleet_monitor_node PkgConfig::HTTPLIB
+                                                    nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(
   emission_monitor_test PRIVATE ECO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                 ECO_NEURALMOVES_DIR="${ECO_NEURALMOVES_DIR}"

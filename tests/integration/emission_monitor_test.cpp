@@ -2,21 +2,27 @@
 // test publisher playing the simulator (a short synthetic episode with bad samples mixed in).
 // Checked: the emission reports, the trip records and the SQLite rows against totals worked out
 // here with the same NeuralMOVES library; a kill -9 and restart mid-episode; the simulator
-// falling silent and a new episode starting.
+// falling silent and a new episode starting; the dashboard's JSON endpoints, event stream and
+// /metrics over real HTTP, with clients that stall or vanish.
+#include <arpa/inet.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -29,6 +35,8 @@
 #include "idl/fleetPubSubTypes.h"
 #include "idl/simPubSubTypes.h"
 #include "idl/v2xPubSubTypes.h"
+// Last: it brings in <resolv.h>, whose `_res` macro breaks Eigen's headers.
+#include <httplib.h>
 
 namespace eco {
 namespace {
@@ -709,6 +717,262 @@ TEST(EmissionMonitor, SurvivesTheSimulatorFallingSilentAndPicksUpTheNextEpisode)
   const auto next = store.trips(next_episode);
   ASSERT_EQ(next.size(), 5u);
   for (const auto& t : next) expect_trip(t, want.trips.at(t.vehicle_id));
+  fs::remove_all(s.dir);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The dashboard's HTTP side, fed by the same real DDS samples.
+
+// The port the monitor printed ("dashboard at http://127.0.0.1:PORT/"), once it did.
+int dashboard_port(const MonitorProcess& monitor) {
+  int port = 0;
+  poll_until(
+      [&] {
+        const std::string err = monitor.errors();
+        const auto at = err.find("dashboard at http://127.0.0.1:");
+        if (at == std::string::npos) return false;
+        port = std::atoi(err.c_str() + at + std::strlen("dashboard at http://127.0.0.1:"));
+        return port > 0;
+      },
+      5s);
+  return port;
+}
+
+nlohmann::json get_json(httplib::Client& http, const std::string& path, int want_status = 200) {
+  const auto res = http.Get(path.c_str());
+  if (!res) {
+    ADD_FAILURE() << "GET " << path << ": no answer";
+    return nullptr;
+  }
+  EXPECT_EQ(res->status, want_status) << path << ": " << res->body;
+  EXPECT_EQ(res->get_header_value("Content-Type"), "application/json") << path;
+  return nlohmann::json::parse(res->body);
+}
+
+// A client that asks for the live stream and then never reads: a stalled browser tab.
+class StalledClient {
+ public:
+  explicit StalledClient(int port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (::connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) ADD_FAILURE() << "connect";
+    const std::string req = "GET /api/events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+    if (::send(fd_, req.data(), req.size(), 0) != static_cast<ssize_t>(req.size())) {
+      ADD_FAILURE() << "send";
+    }
+  }
+  ~StalledClient() { ::close(fd_); }
+  StalledClient(const StalledClient&) = delete;
+  StalledClient& operator=(const StalledClient&) = delete;
+
+ private:
+  int fd_;
+};
+
+double metric(const std::string& text, const std::string& series) {
+  const auto at = text.find("\n" + series + " ");
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no " << series << " in\n" << text;
+    return std::nan("");
+  }
+  return std::strtod(text.c_str() + at + series.size() + 2, nullptr);
+}
+
+TEST(EmissionMonitor, ServesTheDashboardJsonAndMetricsOfAnEpisode) {
+  const TestSetup s = set_up("dashboard");
+  const std::string episode = "ep-" + std::to_string(::getpid());
+  const Expected want = work_out(s.fleet, episode);
+  // Two seeds of scn-1 under IDM (averaged) and a row of another method (ignored).
+  const fs::path baseline = s.dir / "idm.csv";
+  std::ofstream(baseline)
+      << "scenario_id,method,seed,co2_g_per_veh,mean_speed_m_s,throughput_veh_h\n"
+         "scn-1,idm,0,100,8,1000\nscn-1,idm,1,110,9,1100\n"
+         "scn-1,nominal,0,1,1,1\n";
+  Deployment dds(s.domain);
+  MonitorProcess monitor(
+      monitor_args(s, {"--quiet", "--http-port", "0", "--idm-baseline", baseline.string()}),
+      s.dir / "monitor");
+  ASSERT_TRUE(dds.wait_monitor_ready(15s)) << monitor.logs();
+  const int port = dashboard_port(monitor);
+  ASSERT_GT(port, 0) << monitor.logs();
+  httplib::Client http("127.0.0.1", port);
+  http.set_read_timeout(5, 0);
+
+  // Every stream taken by clients that never read: more are refused, the rest still served,
+  // and the DDS side keeps its pace (the episode below is reported in time).
+  std::vector<std::unique_ptr<StalledClient>> stalled;
+  for (int i = 0; i < 8; ++i) stalled.push_back(std::make_unique<StalledClient>(port));
+  // The status only: a stream that was granted would never end by itself.
+  const auto stream_status = [&] {
+    int status = 0;
+    http.Get(
+        "/api/events",
+        [&](const httplib::Response& r) {
+          status = r.status;
+          return false;
+        },
+        [](const char*, std::size_t) { return false; });
+    return status;
+  };
+  ASSERT_TRUE(poll_until([&] { return stream_status() == 503; }, 5s));
+
+  // The lockstep counts as the simulator's clock carries them: 3 AV-ticks a tick, one missed
+  // every tenth tick, stale SPaT every twentieth.
+  auto ticks = synthetic_episode(episode);
+  for (std::uint64_t k = 0; k < ticks.size(); ++k) {
+    ticks[k].clock.commands_applied(3 * k - k / 10);
+    ticks[k].clock.commands_missed(k / 10);
+    ticks[k].clock.commands_stale_spat(k / 20);
+  }
+  dds.episode_event(episode, eco_msgs::sim::EPISODE_STARTED, 0);
+  dds.publish(ticks, 0, kLastTick);
+  dds.episode_event(episode, eco_msgs::sim::EPISODE_FINISHED, kLastTick);
+  ASSERT_TRUE(dds.wait_report(
+      [&](const auto& r) { return r.final_report() && r.episode_id() == episode; }, 10s))
+      << monitor.logs();
+  stalled.clear();  // they vanish: their streams end, the monitor carries on
+
+  // /api/live: the last frame is the episode's end.
+  nlohmann::json live;
+  ASSERT_TRUE(poll_until(
+      [&] {
+        live = get_json(http, "/api/live");
+        return !live["episode"].is_null() && live["episode"]["episode_id"] == episode &&
+               live["episode"]["open"] == false;
+      },
+      5s))
+      << live.dump(2);
+  const double tol = 1e-5;
+  for (const char* c : {"av", "human", "all"}) {
+    EXPECT_NEAR(live["totals"][c]["co2_g"].get<double>(), want.co2_by_class.at(c),
+                tol * want.co2_by_class.at(c))
+        << c;
+  }
+  EXPECT_EQ(live["episode"]["tick"], kLastTick);
+  EXPECT_EQ(live["episode"]["scenario_id"], "scn-1");
+  EXPECT_EQ(live["totals"]["all"]["vehicles_finished"], 4);
+  double whole_human_co2 = 0.0;
+  for (const char* id : {"h1", "h2", "h3"}) whole_human_co2 += want.trips.at(id).co2_g;
+  EXPECT_EQ(live["point"]["classes"]["human"]["whole_trips"], 3);
+  EXPECT_EQ(live["point"]["classes"]["av"]["whole_trips"], 0);  // a1 lost a step, a2 drove on
+  EXPECT_NEAR(live["point"]["classes"]["human"]["whole_trip_co2_g"].get<double>(), whole_human_co2,
+              tol * whole_human_co2);
+  EXPECT_EQ(live["lockstep"]["commands_missed"], kLastTick / 10);
+  EXPECT_EQ(live["lockstep"]["commands_stale_spat"], kLastTick / 20);
+  EXPECT_EQ(live["lockstep"]["tick"], kLastTick);
+  EXPECT_TRUE(live["lockstep"]["policy"].is_null());  // no policy in this deployment
+  EXPECT_NEAR(live["idm_baseline"]["co2_g_per_veh"].get<double>(), 105.0, 1e-12);
+  EXPECT_EQ(live["idm_baseline"]["seeds"], 2);
+  std::map<std::string, nlohmann::json> services;
+  for (const auto& svc : live["services"]) services[svc["name"]] = svc;
+  EXPECT_EQ(services["test-monitor"]["up"], true);
+  EXPECT_EQ(services["simulator"]["up"], true);  // this test's clock writer is matched
+  EXPECT_GE(services["simulator"]["samples"].get<int>(), static_cast<int>(kLastTick));
+  EXPECT_EQ(services["policy"]["up"], false);
+  EXPECT_TRUE(services["policy"]["last_seen_s"].is_null());
+  std::map<std::string, double> approaches;
+  for (const auto& a : live["approaches"]) approaches[a["name"]] = a["co2_g"];
+  ASSERT_EQ(approaches.size(), want.co2_by_approach.size()) << live["approaches"].dump();
+  for (const auto& [name, co2] : want.co2_by_approach) {
+    EXPECT_NEAR(approaches[name], co2, tol * co2) << name;
+  }
+
+  // The stored episode, its series and the list of runs.
+  const auto listed = get_json(http, "/api/episodes");
+  ASSERT_EQ(listed["episodes"].size(), 1u) << listed.dump();
+  EXPECT_EQ(listed["episodes"][0]["episode_id"], episode);
+  EXPECT_EQ(listed["episodes"][0]["status"], "finished");
+  const auto stored = get_json(http, "/api/episodes/" + episode);
+  EXPECT_EQ(stored["status"], "finished");
+  EXPECT_EQ(stored["last_tick"], kLastTick);
+  EXPECT_NEAR(stored["totals"]["all"]["co2_g"].get<double>(), want.co2_by_class.at("all"),
+              tol * want.co2_by_class.at("all"));
+  EXPECT_EQ(stored["approaches"].size(), want.co2_by_approach.size());
+  EXPECT_EQ(stored["idm_baseline"]["scenario_id"], "scn-1");
+  const auto series = get_json(http, "/api/episodes/" + episode + "/series");
+  const auto& points = series["points"];
+  ASSERT_FALSE(points.empty());
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    EXPECT_GT(points[i]["tick"].get<int>(), points[i - 1]["tick"].get<int>());
+    EXPECT_GE(points[i]["classes"]["all"]["co2_g"].get<double>(),
+              points[i - 1]["classes"]["all"]["co2_g"].get<double>());
+  }
+  const auto& last = points.back();
+  EXPECT_EQ(last["tick"], kLastTick);
+  EXPECT_NEAR(last["classes"]["av"]["co2_g"].get<double>(), want.co2_by_class.at("av"),
+              tol * want.co2_by_class.at("av"));
+  EXPECT_EQ(last["commands_missed"], kLastTick / 10);
+  const auto later = get_json(
+      http, "/api/episodes/" + episode + "/series?after_tick=" + std::to_string(kLastTick));
+  EXPECT_TRUE(later["points"].empty());
+
+  // /metrics in Prometheus' text format.
+  const auto res = http.Get("/metrics");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 200);
+  EXPECT_EQ(res->get_header_value("Content-Type"), "text/plain; version=0.0.4; charset=utf-8");
+  const std::string m = res->body;
+  EXPECT_NE(m.find("# TYPE eco_fleet_co2_grams gauge\n"), std::string::npos) << m;
+  EXPECT_NEAR(metric(m, "eco_fleet_co2_grams{class=\"human\"}"), want.co2_by_class.at("human"),
+              tol * want.co2_by_class.at("human"));
+  EXPECT_NEAR(metric(m, "eco_fleet_co2_grams{class=\"all\"}"), want.co2_by_class.at("all"),
+              tol * want.co2_by_class.at("all"));
+  EXPECT_EQ(metric(m, "eco_fleet_vehicles_finished{class=\"all\"}"), 4.0);
+  EXPECT_EQ(metric(m, "eco_fleet_mean_speed_meters_per_second{class=\"all\"}"), 5.0);
+  EXPECT_EQ(metric(m, "eco_lockstep_commands_missed"), static_cast<double>(kLastTick / 10));
+  EXPECT_EQ(metric(m, "eco_service_up{service=\"simulator\"}"), 1.0);
+  EXPECT_EQ(metric(m, "eco_service_up{service=\"policy\"}"), 0.0);
+  EXPECT_EQ(metric(m, "eco_episode_open"), 0.0);
+  EXPECT_EQ(metric(m, "eco_monitor_samples_rejected_total"), static_cast<double>(kRejected));
+
+  // The live stream, now that the stalled clients are gone: frames as server-sent events.
+  std::string stream;
+  ASSERT_TRUE(poll_until(
+      [&] {
+        stream.clear();
+        http.Get("/api/events", [&](const char* data, std::size_t n) {
+          stream.append(data, n);
+          return stream.find("\n\n", stream.find("event: frame")) == std::string::npos;
+        });
+        return stream.find("event: frame") != std::string::npos;
+      },
+      5s))
+      << stream;
+  const auto data = stream.find("data: ");
+  ASSERT_NE(data, std::string::npos) << stream;
+  const auto frame =
+      nlohmann::json::parse(stream.substr(data + 6, stream.find('\n', data) - data - 6));
+  EXPECT_EQ(frame["episode"]["episode_id"], episode);
+  EXPECT_GT(frame["sequence"].get<int>(), 0);
+
+  // Bad paths, ids, parameters and methods: 4xx with a message.
+  for (const auto& [path, status] : std::vector<std::pair<std::string, int>>{
+           {"/api/episodes/no-such-episode", 404},
+           {"/api/episodes/no-such-episode/series", 404},
+           {"/api/episodes/bad%20id", 400},
+           {"/api/episodes?limit=0", 400},
+           {"/api/episodes?limit=ten", 400},
+           {"/api/episodes?colour=red", 400},
+           {"/api/episodes/" + episode + "/series?after_tick=-1", 400},
+           {"/api/live?x=1", 400},
+           {"/api/nothing", 404},
+           {"/no-such-file.js", 404}}) {
+    const auto error = get_json(http, path, status);
+    EXPECT_TRUE(error.contains("error") && !error["error"].get<std::string>().empty()) << path;
+  }
+  const auto post = http.Post("/api/live", "x", "text/plain");
+  ASSERT_TRUE(post);
+  EXPECT_EQ(post->status, 405);
+  const auto page = http.Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_NE(page->body.find("uPlot.iife.min.js"), std::string::npos);
+  EXPECT_EQ(page->get_header_value("Content-Security-Policy").rfind("default-src 'self'", 0), 0u);
+
+  monitor.signal(SIGTERM);
+  EXPECT_EQ(monitor.wait(10s), 0) << monitor.logs();
   fs::remove_all(s.dir);
 }
 
