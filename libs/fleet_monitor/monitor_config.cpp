@@ -21,8 +21,8 @@ DashboardConfig read_http(const config::Section& http) {
   d.port = static_cast<int>(http.integer_or("port", {0, 65535}, d.port));
   d.max_streams = static_cast<std::size_t>(
       http.integer_or("max_streams", {1, 64}, static_cast<long>(d.max_streams)));
+  const std::string file = http.text_or("idm_baseline", "");
   if (http.has("idm_baseline")) {
-    const std::string file = http.text("idm_baseline");
     if (file.empty()) throw http.error("idm_baseline", "expected a file path");
     d.idm_baseline = service::config_relative(http, file).lexically_normal();
     if (!std::filesystem::is_regular_file(d.idm_baseline)) {

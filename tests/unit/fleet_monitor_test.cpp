@@ -18,10 +18,13 @@
 #include "fleet_monitor/emission_rates.hpp"
 #include "fleet_monitor/emission_store.hpp"
 #include "fleet_monitor/fleet_totals.hpp"
+#include "fleet_monitor/live_board.hpp"
 #include "fleet_monitor/monitor_config.hpp"
 #include "fleet_monitor/profile_qos.hpp"
 #include "fleet_monitor/rejection_log.hpp"
 #include "fleet_monitor/sample_check.hpp"
+#include "fleet_monitor/series.hpp"
+#include "fleet_monitor/service_health.hpp"
 #include "fleet_monitor/tick_assembler.hpp"
 #include "fleet_monitor/trip_tracker.hpp"
 
@@ -877,6 +880,138 @@ TEST(EmissionStore, RefusesForeignAndNewerDatabases) {
   fs::remove_all(dir);
 }
 
+TEST(EmissionStore, MigratesAVersionOneDatabaseAndKeepsTheSeries) {
+  const auto dir = temp_dir("store_series");
+  const auto file = dir / "m.sqlite";
+  {
+    EmissionStore store(file);
+    const auto run = store.begin_run({"m", "fleet.yaml", 60.0});
+    store.write(episode_output("ep", EpisodeStatus::running), run);
+  }
+  // Back to what a version 1 monitor wrote: no series table.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "DROP TABLE series; UPDATE schema_version SET version = 1", nullptr,
+                         nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  EXPECT_THROW(EmissionStore(file, {Synchronous::normal, true}), StoreError);  // a reader waits
+  EmissionStore store(file);
+  EXPECT_EQ(store.schema_version(), 2);
+  ASSERT_TRUE(store.episode("ep"));  // the version 1 rows are kept
+
+  MonitorSnapshot snap;
+  snap.episode_id = "ep";
+  snap.tick = 40;
+  snap.time_s = 20.0;
+  snap.totals = FleetTotals().totals();
+  snap.totals[fleet_group()] = {12.0, 0.0, 1.5, 0.0, 3, 2, 7.5};
+  snap.totals[class_group(VehicleKind::av)] = {4.0, 0.0, 0.5, 0.0, 1, 0, 6.0};
+  const WholeTripTally whole{{VehicleKind::human, {2, 9.0}}};
+  SeriesPoint p = series_point(snap, whole, {"ep", 40, 77, 3, 1});
+  EXPECT_EQ(p.classes.at("all").whole_trips, 2u);
+  EXPECT_DOUBLE_EQ(p.classes.at("human").whole_trip_co2_g, 9.0);
+  EXPECT_EQ(p.classes.at("av").whole_trips, 0u);
+  EXPECT_EQ(p.commands_missed, 3u);
+  // Counts of another episode's clock are not this episode's.
+  EXPECT_EQ(series_point(snap, whole, {"other", 40, 77, 3, 1}).commands_missed, 0u);
+  store.append(p);
+  p.tick = 60;
+  p.time_s = 30.0;
+  p.classes["all"].co2_g = 20.0;
+  store.append(p);
+  store.append(p);  // the same tick again replaces it
+  const auto series = store.series("ep");
+  ASSERT_EQ(series.size(), 2u);
+  EXPECT_EQ(series[0].tick, 40u);
+  EXPECT_DOUBLE_EQ(series[0].classes.at("all").co2_g, 12.0);
+  EXPECT_DOUBLE_EQ(series[0].classes.at("av").mean_speed_m_s, 6.0);
+  EXPECT_EQ(series[0].classes.at("all").vehicles_finished, 2u);
+  EXPECT_EQ(series[0].commands_applied, 77u);
+  EXPECT_DOUBLE_EQ(series[1].classes.at("all").co2_g, 20.0);
+  EXPECT_EQ(store.series("ep", 40).size(), 1u);
+  EXPECT_TRUE(store.series("nothing").empty());
+  SeriesPoint orphan = p;
+  orphan.episode_id = "no-row";
+  EXPECT_THROW(store.append(orphan), StoreError);
+
+  const auto listed = store.episodes(10);
+  ASSERT_EQ(listed.size(), 1u);
+  EXPECT_EQ(listed[0].record.episode_id, "ep");
+  EXPECT_DOUBLE_EQ(listed[0].co2_g, 77.0);
+  EXPECT_FALSE(listed[0].updated_at.empty());
+  MonitorOutput trips;
+  trips.trips.push_back(sample_trip("ep", "v1"));
+  trips.trips.push_back(sample_trip("ep", "v2", true));  // partial: not a whole trip
+  store.write(trips, 1);
+  const auto tally = store.whole_trips("ep");
+  std::uint64_t whole_count = 0;
+  for (const auto& [kind, w] : tally) whole_count += w.count;
+  EXPECT_EQ(whole_count, 1u);
+  fs::remove_all(dir);
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(HealthWatch, HeartbeatsMatchesAndPerTickMisses) {
+  HealthWatch watch("monitor", {{"simulator", "eco/sim/clock"}, {"policy", "eco/control/command"}});
+  const WallTime t0{};
+  watch.heard("simulator", 3, t0);
+  watch.heard("nobody", 3, t0);
+  watch.matched("simulator", 1);
+  auto s = watch.services(t0 + milliseconds(1500));
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[0].name, "monitor");
+  EXPECT_TRUE(s[0].up);
+  EXPECT_TRUE(s[1].up);
+  EXPECT_EQ(s[1].samples, 3u);
+  ASSERT_TRUE(s[1].last_seen_s);
+  EXPECT_DOUBLE_EQ(*s[1].last_seen_s, 1.5);
+  EXPECT_FALSE(s[2].up);
+  EXPECT_FALSE(s[2].last_seen_s);
+
+  watch.on_clock({"ep", 10, 30, 0, 0});
+  watch.on_clock({"ep", 12, 34, 4, 1});  // a clock lost in between: per tick over two
+  EXPECT_DOUBLE_EQ(watch.lockstep().missed_per_tick, 2.0);
+  EXPECT_DOUBLE_EQ(watch.lockstep().stale_spat_per_tick, 0.5);
+  watch.on_clock({"ep", 11, 31, 1, 0});  // older: ignored
+  EXPECT_EQ(watch.lockstep().counts.tick, 12u);
+  watch.on_clock({"ep2", 0, 0, 0, 0});  // a new episode starts from its own counts
+  EXPECT_DOUBLE_EQ(watch.lockstep().missed_per_tick, 0.0);
+  EXPECT_EQ(watch.lockstep().counts.episode_id, "ep2");
+  watch.on_command("nominal", 3);
+  EXPECT_EQ(watch.lockstep().policy, "nominal");
+  EXPECT_EQ(watch.lockstep().policy_version, 3u);
+}
+
+TEST(LiveBoard, StreamsGetEveryFrameAndASlowOneIsDroppedNotWaitedFor) {
+  LiveBoard board(2, 3);
+  EXPECT_EQ(board.latest(), nullptr);
+  board.publish({});
+  auto fast = board.open_stream();
+  auto slow = board.open_stream();
+  ASSERT_TRUE(fast && slow);
+  EXPECT_EQ(board.open_stream(), nullptr);  // max_streams
+  // A new stream starts with the latest frame.
+  EXPECT_EQ(fast->next(milliseconds(0))->sequence, 1u);
+  for (int i = 0; i < 5; ++i) {
+    board.publish({});
+    EXPECT_EQ(fast->next(milliseconds(0))->sequence, static_cast<std::uint64_t>(i + 2));
+  }
+  // `slow` never read: once 3 frames queued it was dropped, and publishing never blocked.
+  EXPECT_TRUE(slow->dropped());
+  EXPECT_EQ(slow->next(milliseconds(0)), nullptr);
+  EXPECT_FALSE(fast->dropped());
+  EXPECT_EQ(board.streams_dropped(), 1u);
+  EXPECT_EQ(board.latest()->sequence, 6u);
+  EXPECT_EQ(fast->next(milliseconds(10)), nullptr);  // nothing new: times out
+  board.close_stream(slow);
+  EXPECT_EQ(board.streams(), 1u);
+  EXPECT_NE(board.open_stream(), nullptr);
+  board.close();
+  EXPECT_TRUE(fast->closed());
+  EXPECT_EQ(board.open_stream(), nullptr);
+}
+
 // ---------------------------------------------------------------------------------------------
 TEST(MonitorConfig, DefaultsRelativePathsAndErrors) {
   const fs::path base = fs::path(ECO_SOURCE_DIR) / "configs/services";
@@ -914,6 +1049,26 @@ TEST(MonitorConfig, DefaultsRelativePathsAndErrors) {
   EXPECT_NE(error_of("silence_timeout_s: -1\n").find("silence_timeout_s"), std::string::npos);
   EXPECT_NE(error_of("dds: {domain: 300}\n").find("dds.domain"), std::string::npos);
   EXPECT_NE(error_of("monitor_id: ''\n").find("monitor_id"), std::string::npos);
+
+  // The dashboard: off unless asked for; the shipped file turns it on at 127.0.0.1:8787.
+  EXPECT_FALSE(c.http.enabled);
+  EXPECT_TRUE(shipped.http.enabled);
+  EXPECT_EQ(shipped.http.bind, "127.0.0.1");
+  EXPECT_EQ(shipped.http.port, 8787);
+  EXPECT_TRUE(shipped.http.idm_baseline.empty());
+  const MonitorConfig v6 =
+      parse_monitor_config("http: {enabled: true, bind: '::1', port: 0}", name);
+  EXPECT_EQ(v6.http.bind, "::1");
+  EXPECT_EQ(v6.http.port, 0);
+  EXPECT_NE(error_of("http: {bind: localhost}\n").find("IPv4 or IPv6 address"), std::string::npos);
+  EXPECT_NE(error_of("http: {port: 70000}\n").find("http.port"), std::string::npos);
+  EXPECT_NE(error_of("http: {max_streams: 0}\n").find("http.max_streams"), std::string::npos);
+  EXPECT_NE(error_of("http: {idm_baseline: no-such.csv}\n").find("does not exist"),
+            std::string::npos);
+  EXPECT_NE(error_of("http: {prot: 1}\n").find("unknown key 'http.prot'"), std::string::npos);
+  const MonitorConfig with_baseline =
+      parse_monitor_config("http: {idm_baseline: emission_monitor.yaml}", name);
+  EXPECT_EQ(with_baseline.http.idm_baseline, base / "emission_monitor.yaml");
 }
 
 TEST(ProfileQos, RaisesMaxSamplesToWhatTheInstancesNeed) {
