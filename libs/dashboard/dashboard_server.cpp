@@ -227,7 +227,8 @@ DashboardServer::DashboardServer(const fm::DashboardConfig& config, fm::LiveBoar
   // A client that stops reading holds its thread for at most this long.
   s.set_write_timeout(2, 0);
   s.set_read_timeout(5, 0);
-  s.set_keep_alive_timeout(5);
+  // An idle keep-alive connection holds its thread this long, and delays shutdown as much.
+  s.set_keep_alive_timeout(2);
   s.set_payload_max_length(64 * 1024);
   routes_->install(s);
   s.set_exception_handler([](const auto&, auto& res, std::exception_ptr ep) {
