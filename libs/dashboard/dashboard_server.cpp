@@ -3,8 +3,9 @@
 #include <httplib.h>
 
 #include <atomic>
+#include <cctype>
 #include <charconv>
-#include <iostream>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <set>

@@ -236,8 +236,13 @@ function connect() {
     badge.className = `badge ${state.selected === '' ? 'live' : 'past'}`;
     onFrame(JSON.parse(e.data));
   });
-  // EventSource reconnects by itself; say so meanwhile.
-  events.onerror = () => { badge.textContent = 'reconnecting…'; badge.className = 'badge down'; };
+  // EventSource reconnects by itself; say so meanwhile. Frames sent while it was away are in
+  // the database: forgetting the episode makes the next frame reload its whole series.
+  events.onerror = () => {
+    badge.textContent = 'reconnecting…';
+    badge.className = 'badge down';
+    if (state.selected === '') state.episodeId = null;
+  };
 }
 
 function start() {
