@@ -51,11 +51,15 @@ try {
     humanMax: Number(el.dataset.humanMax || 0),
   }));
   // Both classes drawn: wait until AVs have entered (20 % of the studied approach's vehicles).
-  await page.waitForFunction(() => {
-    const el = document.getElementById('chart-rate');
-    return Number(el.dataset.points || 0) >= 2 && Number(el.dataset.avMax || 0) > 0 &&
-      Number(el.dataset.humanMax || 0) > 0;
-  }, null, { timeout: 60000, polling: 200 });
+  try {
+    await page.waitForFunction(() => {
+      const el = document.getElementById('chart-rate');
+      return Number(el.dataset.points || 0) >= 2 && Number(el.dataset.avMax || 0) > 0 &&
+        Number(el.dataset.humanMax || 0) > 0;
+    }, null, { timeout: 60000, polling: 200 });
+  } catch (e) {
+    throw new Error(`the CO2 chart never had two points with AV and human CO2: ${JSON.stringify(await chart())}`);
+  }
   console.log(`charts filled after ${Date.now() - started} ms`);
 
   const first = await chart();
