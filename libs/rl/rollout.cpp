@@ -8,6 +8,12 @@
 #include "sumo/policy_controller.hpp"
 
 namespace eco::rl {
+double step_reward(const RewardWeights& w, double v, double co2) {
+  double r = w.speed * v + w.co2_g * co2;
+  if (v < w.stop_threshold_m_s) r -= w.stop_penalty * (w.stop_threshold_m_s - v) / w.stop_threshold_m_s;
+  return r;
+}
+
 RolloutCollector::RolloutCollector(const Actor& actor, RewardWeights weights,
                                    const std::string& av_type, double step_s,
                                    const emissions::FleetEmissions& emissions,
@@ -109,7 +115,7 @@ std::vector<double> RolloutCollector::step_rewards(const std::vector<std::string
   for (const auto& r : emission_batch_.results()) co2[r.vehicle] = r.co2_g_per_s;
   std::vector<double> rewards(ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    rewards[i] = weights_.speed * speed[i] + weights_.co2_g * co2[i];
+    rewards[i] = step_reward(weights_, speed[i], co2[i]);
   }
   return rewards;
 }

@@ -30,8 +30,15 @@ enum class RewardCredit { ego, lane };
 struct RewardWeights {
   double speed = 1.0;    // per m/s
   double co2_g = -7.57;  // per g/s of CO2 (the paper's w1)
+  // Per step below stop_threshold: − stop_penalty · (threshold − v) / threshold (IntersectionZoo's
+  // stop penalty; 0 leaves the paper's reward).
+  double stop_penalty = 0.0;
+  double stop_threshold_m_s = 1.0;
   RewardCredit credit = RewardCredit::ego;
 };
+
+// r = speed · v + co2_g · e − the stop penalty.
+double step_reward(const RewardWeights& weights, double speed_m_s, double co2_g_per_s);
 
 class RolloutCollector final : public sumo::AvController {
  public:

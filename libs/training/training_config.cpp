@@ -34,6 +34,9 @@ TrainingConfig load_training_config(const std::filesystem::path& file) {
   c.reward.speed = reward.number_or("speed", {-100.0, 100.0}, c.reward.speed);
   c.reward.co2_g = reward.number_or("co2_g", {-1000.0, 1000.0}, c.reward.co2_g);
   c.reward_scale = reward.number_or("scale", {1e-6, 1e6}, c.reward_scale);
+  c.reward.stop_penalty = reward.number_or("stop_penalty", {0.0, 1000.0}, c.reward.stop_penalty);
+  c.reward.stop_threshold_m_s =
+      reward.number_or("stop_threshold_m_s", {0.01, 20.0}, c.reward.stop_threshold_m_s);
   c.reward.credit = reward.choice_or("credit", {"ego", "lane"}, "ego") == "lane"
                         ? rl::RewardCredit::lane
                         : rl::RewardCredit::ego;
