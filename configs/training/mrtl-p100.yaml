@@ -1,17 +1,17 @@
 # MRTL: the residual on the nominal controller, a = limit(a_nominal + f_θ), trained on the training
-# split at 100 % AV penetration: the paper's 400 iterations, with 3 episodes of 200 s each so that
-# an iteration's batch (~55,000 AV decisions at 100 %) fits this 2-core machine.
+# split at 100 % AV penetration: the paper's 400 iterations, 6 episodes each (the residual acts
+# only where the nominal commands, so a batch stays near 20,000 decisions on this 2-core machine).
 #   eco-trainer --config configs/training/mrtl-p100.yaml --catalog out/scenarios/paper/catalog.csv
 run_id: mrtl-p100
 method: mrtl
 seed: 20240611
 penetration: 1.0
 iterations: 400
-episodes_per_iteration: 3
+episodes_per_iteration: 6
 checkpoint_every: 10
 evaluation: ../eval/default.yaml   # episode step, warm-up, emissions and the nominal controller
 episode:
-  horizon_s: 200                   # training episodes are shorter than evaluations (1000 s)
+  horizon_s: 300                   # training episodes are shorter than evaluations (1000 s)
 reward:                            # r = speed · v + co2_g · e, e in g/s (the paper's w1 = -7.57)
   speed: 1.0
   co2_g: -7.57

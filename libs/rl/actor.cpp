@@ -14,7 +14,12 @@ PolicyKind parse_policy_kind(std::string_view text) {
 
 std::string_view to_string(PolicyKind kind) { return kind == PolicyKind::mrtl ? "mrtl" : "mtl"; }
 
-bool learner_acts(const control::Perception& p) { return p.signal && !p.needs_lane_change; }
+Driver who_drives(PolicyKind kind, const control::Perception& p,
+                  const control::NominalAction& nominal) {
+  if (!p.signal || p.needs_lane_change) return Driver::paused;
+  if (kind == PolicyKind::mrtl && nominal.mode == control::NominalMode::idm) return Driver::model;
+  return Driver::learner;
+}
 
 Observed observe(const control::Perception& p, const control::NominalParams& params) {
   Observed o{control::nominal_action(p, params), Eigen::VectorXf(kObservationSize)};
@@ -61,8 +66,8 @@ LearnedPolicy::LearnedPolicy(Actor actor, std::uint32_t version)
       workspace_(actor_.policy().mean_net().make_workspace()) {}
 
 std::optional<control::Decision> LearnedPolicy::decide(const control::Perception& p) {
-  if (!learner_acts(p)) return std::nullopt;
   const Observed o = observe(p, actor_.nominal_params());
+  if (who_drives(actor_.kind(), p, o.nominal) != Driver::learner) return std::nullopt;
   actor_.normalize(o.raw, input_);
   const float out = actor_.policy().mean(input_, workspace_)(0);
   return compose(actor_.kind(), o.nominal, out, p.speed_m_s, actor_.nominal_params());

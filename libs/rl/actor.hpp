@@ -6,8 +6,13 @@
 //   MRTL: a = limit(a_nominal(s, c) + f_θ(s, c))   (the residual on Algorithm 1)
 //   MTL:  a = limit(f_θ(s, c))                      (multi-task RL from scratch)
 // with f_θ in m/s².
-// The learner hands a vehicle to its own driver model exactly where the nominal controller's
-// deployment does so regardless of mode: without a signal ahead, or while a lane change is due.
+// Who drives an AV at a step. Without a signal ahead or while a lane change is due its own driver
+// model does, for both learners (control pauses). MRTL also leaves the vehicle to its driver
+// model wherever the nominal controller does (its IDM mode: queued, or the green out of reach):
+// the paper's v_target = v_IDM is then SUMO's own IDM, which no command reproduces — commanding
+// our IDM there instead, with a zero residual, measured +27 % CO2 and −19 % speed against the
+// nominal on 17 test scenarios at 100 %. So an untrained MRTL policy is exactly the nominal one,
+// and the residual acts where the nominal commands.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -25,8 +30,13 @@ enum class PolicyKind { mrtl, mtl };
 PolicyKind parse_policy_kind(std::string_view text);  // throws std::invalid_argument
 std::string_view to_string(PolicyKind kind);
 
-// True when the learner commands this vehicle at this step.
-bool learner_acts(const control::Perception& perception);
+enum class Driver {
+  paused,  // control pauses: the driver model drives, the AV's segment is cut (truncated)
+  model,   // MRTL in the nominal's IDM mode: the driver model drives, the segment goes on
+  learner  // the policy commands
+};
+Driver who_drives(PolicyKind kind, const control::Perception& perception,
+                  const control::NominalAction& nominal);
 
 // The raw (unnormalised) observation and the nominal action it was built with.
 struct Observed {

@@ -10,7 +10,8 @@
 namespace eco::rl {
 double step_reward(const RewardWeights& w, double v, double co2) {
   double r = w.speed * v + w.co2_g * co2;
-  if (v < w.stop_threshold_m_s) r -= w.stop_penalty * (w.stop_threshold_m_s - v) / w.stop_threshold_m_s;
+  if (v < w.stop_threshold_m_s)
+    r -= w.stop_penalty * (w.stop_threshold_m_s - v) / w.stop_threshold_m_s;
   return r;
 }
 
@@ -67,9 +68,15 @@ void RolloutCollector::before_step(double /*time_s*/) {
   for (const auto& id : ids) {
     const control::Perception p = sumo::perceive_with_spat(id, spat, now);
     const Observed o = observe(p, actor_.nominal_params());
-    if (!learner_acts(p)) {
+    const Driver driver = who_drives(actor_.kind(), p, o.nominal);
+    if (driver == Driver::paused) {
       close(id, learn::SegmentEnd::truncated, o.raw);  // control pauses: bootstrap here
       fleet_.apply(id, p.speed_m_s, std::nullopt);
+      continue;
+    }
+    if (driver == Driver::model) {
+      fleet_.apply(id, p.speed_m_s, std::nullopt);
+      if (open_.contains(id)) pending_.push_back({id, p.speed_m_s, true});
       continue;
     }
     actor_.normalize(o.raw, input_);
@@ -83,7 +90,7 @@ void RolloutCollector::before_step(double /*time_s*/) {
     open.actions.push_back(action_(0));
     open.log_probs.push_back(log_prob);
     open.rewards.push_back(0.0F);  // set after the step
-    pending_.push_back({id, p.speed_m_s});
+    pending_.push_back({id, p.speed_m_s, false});
     ++decisions_;
   }
 }
@@ -150,7 +157,9 @@ void RolloutCollector::after_step() {
     }
   }
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    open_.at(ids[i]).rewards.back() = static_cast<float>(rewards[i]);
+    float& last = open_.at(ids[i]).rewards.back();
+    last = pending_[i].driver_model ? last + static_cast<float>(rewards[i])
+                                    : static_cast<float>(rewards[i]);
     reward_sum_ += rewards[i];
   }
   pending_.clear();

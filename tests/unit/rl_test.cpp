@@ -65,7 +65,7 @@ TEST(Observation, StaysFiniteForInfiniteTimesAndMissingSpat) {
   p.signal.reset();
   const auto blind = rl::observe(p, control::NominalParams{});
   EXPECT_FLOAT_EQ(feature(blind.raw, "signal_unknown"), 1.0F);
-  EXPECT_FALSE(rl::learner_acts(p));
+  EXPECT_EQ(rl::who_drives(rl::PolicyKind::mtl, p, blind.nominal), rl::Driver::paused);
 }
 
 TEST(Actor, MrtlAddsTheResidualToTheNominalWithinTheLimits) {
@@ -99,18 +99,33 @@ TEST(Actor, UntrainedMrtlDrivesExactlyAsTheNominalAndMtlDoesNot) {
       7);
   EXPECT_EQ(mrtl.name(), "mrtl");
   EXPECT_EQ(mrtl.version(), 7u);
-  for (double v : {2.0, 8.0, 12.0}) {
+  control::NominalPolicy nominal(params);
+  int commanded = 0;
+  for (double v : {0.2, 2.0, 8.0, 12.0}) {
     for (double d : {20.0, 80.0, 200.0}) {
       const auto p = approaching(v, d);
       const auto decision = mrtl.decide(p);
-      ASSERT_TRUE(decision.has_value());
-      EXPECT_DOUBLE_EQ(decision->accel_m_s2, control::nominal_action(p, params).accel_m_s2);
+      const auto expected = nominal.decide(p);
+      ASSERT_EQ(decision.has_value(), expected.has_value()) << v << " m/s at " << d << " m";
+      if (!decision) continue;
+      ++commanded;
+      EXPECT_DOUBLE_EQ(decision->accel_m_s2, expected->accel_m_s2);
       EXPECT_DOUBLE_EQ(decision->residual_m_s2, 0.0);
     }
   }
+  EXPECT_GT(commanded, 3);
   control::Perception lane_change = approaching(8.0, 80.0);
   lane_change.needs_lane_change = true;
   EXPECT_FALSE(mrtl.decide(lane_change).has_value());  // left to the driver model
+  // Where the nominal drives by IDM (queued, or the green out of reach), MRTL leaves the
+  // vehicle to its driver model too, as the nominal policy does.
+  const auto queued = approaching(0.2, 30.0);
+  ASSERT_EQ(control::nominal_action(queued, params).mode, control::NominalMode::idm);
+  EXPECT_FALSE(mrtl.decide(queued).has_value());
+  EXPECT_EQ(rl::who_drives(rl::PolicyKind::mrtl, queued, control::nominal_action(queued, params)),
+            rl::Driver::model);
+  EXPECT_EQ(rl::who_drives(rl::PolicyKind::mtl, queued, control::nominal_action(queued, params)),
+            rl::Driver::learner);
 
   ppo.zero_init_last_actor_layer = false;
   rl::LearnedPolicy mtl(
