@@ -58,7 +58,12 @@ DdsDeployment::DdsDeployment(DdsDeploymentOptions options) : options_(std::move(
                                      "--method",
                                      options_.method,
                                      "--domain",
-                                     domain};
+                                     domain,
+                                     // An evaluation waits for every tick's SPaT however loaded
+                                     // the host: a policy acting on the previous tick's SPaT
+                                     // would not give the in-process result.
+                                     "--spat-wait-ms",
+                                     "600000"};
   if (!options_.policy_file.empty()) {
     policy.insert(policy.end(), {"--policy", std::filesystem::absolute(options_.policy_file)});
   }
