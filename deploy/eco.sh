@@ -9,6 +9,9 @@
 #                           default suite, printing their tables
 #   deploy/eco.sh test      install + build, then every test (ctest)
 #   deploy/eco.sh bench     install + build, then the benchmarks (full suite: slow)
+#   deploy/eco.sh report    install + build, then the results report from scratch: suites, every
+#                           method evaluated, noise sweeps, docs/results and README's Results
+#                           (deploy/reproduce.sh; about an hour on 2 cores)
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -22,6 +25,7 @@ packages=(
   libfastrtps-dev fastddsgen fastdds-tools
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-matplotlib python3-sklearn
 )
 
 as_root() {
@@ -74,6 +78,10 @@ bench() {
   "$root/tests/bench/deployment_bench.sh" "$build"
 }
 
+report() {
+  ECO_JOBS="$jobs" "$root/deploy/reproduce.sh" "$build"
+}
+
 case "${1:-}" in
   install) install ;;
   build) build ;;
@@ -81,5 +89,6 @@ case "${1:-}" in
   eval) install; build; evaluate ;;
   test) install; build; test_all ;;
   bench) install; build; bench ;;
-  *) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+  report) install; build; report ;;
+  *) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
 esac

@@ -15,3 +15,15 @@ nominal:             # the GLOSA-style nominal controller (Algorithm 1 of the pa
     tau_s: 1.0
     min_gap_m: 2.5
     delta: 4
+# Robustness runs (Figure 4 of the paper), off here; eco-eval --set turns them on, e.g.
+# --set control_noise.sigma2=0.5 or --set spat_impairments.delay_ticks=4.
+# control_noise:       # added to every acceleration an AV's controller commands (in process)
+#   sigma2: 0.0        # control noise N(0, sigma2), drawn afresh for every command
+#   bias_mean: 0.0     # bias noise N(bias_mean, bias_variance), drawn once per vehicle
+#   bias_variance: 0.0 # the paper's N(mu, 0.3): 0.3
+#   seed: 1
+# spat_impairments:    # the in-process SPaT join, with the keys of eco-spat's `impairments:`
+#   delay_ticks: 0     # the AVs get the frame of k ticks ago
+#   drop_probability: 0.0  # a lost frame leaves the previous one in place
+#   timing_noise_s: 0.0
+#   seed: 1

@@ -224,4 +224,36 @@ Section load_file(const std::filesystem::path& file) {
 
 Section load_text(const std::string& text, const std::string& name) { return parse(text, name); }
 
+Section load_file(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  Section root = load_file(file);
+  if (overrides.empty()) return root;
+  YAML::Node node = root.node();
+  for (const auto& o : overrides) {
+    const auto eq = o.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == o.size()) {
+      throw ConfigError("override '" + o + "': expected KEY=VALUE, e.g. control_noise.sigma2=0.5");
+    }
+    const std::string value = o.substr(eq + 1);
+    std::vector<std::string> keys;
+    std::stringstream path(o.substr(0, eq));
+    for (std::string k; std::getline(path, k, '.');) {
+      if (k.empty()) throw ConfigError("override '" + o + "': empty key in the dotted path");
+      keys.push_back(k);
+    }
+    // Nodes are references: assigning to at[key] writes into the tree, reset() walks down it.
+    YAML::Node at = node;
+    for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+      YAML::Node next = at[keys[i]];
+      if (next.IsDefined() && !next.IsNull() && !next.IsMap()) {
+        throw ConfigError("override '" + o + "': '" + keys[i] + "' in " + file.string() +
+                          " is not a mapping");
+      }
+      if (!next.IsMap()) next = YAML::Node(YAML::NodeType::Map);
+      at.reset(next);
+    }
+    at[keys.back()] = value;
+  }
+  return Section(node, file.string() + " (with --set overrides)", "");
+}
+
 }  // namespace eco::config

@@ -57,6 +57,8 @@ class Section {
 
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }
+  // The parsed mapping itself (shared, not copied).
+  YAML::Node node() const { return node_; }
 
  private:
   YAML::Node child(std::string_view key) const;
@@ -71,6 +73,10 @@ class Section {
 
 // Parses a YAML file whose top level is a mapping; syntax errors name the file and line.
 Section load_file(const std::filesystem::path& file);
+// Same, with command-line overrides `dotted.key=value` set on the parsed file before any value is
+// read (missing mappings are created), so they are validated like the file's own values; errors
+// about an overridden value name the override instead of a line.
+Section load_file(const std::filesystem::path& file, const std::vector<std::string>& overrides);
 // Same for YAML text, for tests and inline configuration; `name` stands in for the file name.
 Section load_text(const std::string& text, const std::string& name);
 

@@ -5,8 +5,9 @@
 
 namespace eco::eval {
 
-EvalConfig load_eval_config(const std::filesystem::path& file) {
-  const config::Section root = config::load_file(file);
+EvalConfig load_eval_config(const std::filesystem::path& file,
+                            const std::vector<std::string>& overrides) {
+  const config::Section root = config::load_file(file, overrides);
   EvalConfig c;
   c.source = file;
   const config::Section episode = root.section("episode");
@@ -23,6 +24,8 @@ EvalConfig load_eval_config(const std::filesystem::path& file) {
   }
   emissions.reject_unknown_keys();
   c.nominal = control::read_nominal_params(root.section_or_empty("nominal"), c.timing.step_s);
+  c.control_noise = control::read_control_noise(root.section_or_empty("control_noise"));
+  c.spat_impairments = spat::read_impairments(root.section_or_empty("spat_impairments"));
   root.reject_unknown_keys();
   return c;
 }

@@ -1,8 +1,13 @@
 #pragma once
-// configs/eval/*.yaml: the episode timing and the emission fleet mapping of an evaluation.
+// configs/eval/*.yaml: the episode timing and the emission fleet mapping of an evaluation, and
+// the optional impairments of the robustness study (control noise, impaired SPaT).
 #include <filesystem>
+#include <string>
+#include <vector>
 
+#include "control/control_noise.hpp"
 #include "control/nominal.hpp"
+#include "spat/impairments.hpp"
 #include "sumo/episode.hpp"
 
 namespace eco::eval {
@@ -11,9 +16,14 @@ struct EvalConfig {
   sumo::EpisodeTiming timing;
   std::filesystem::path fleet_config;  // absolute
   control::NominalParams nominal;
+  control::ControlNoiseParams control_noise;  // `control_noise:`; absent: none
+  spat::Impairments spat_impairments;         // `spat_impairments:`; absent: none
   std::filesystem::path source;
 };
 
-EvalConfig load_eval_config(const std::filesystem::path& file);
+// `overrides`: `dotted.key=value` from the command line (eco-eval --set), validated like the
+// file's own values.
+EvalConfig load_eval_config(const std::filesystem::path& file,
+                            const std::vector<std::string>& overrides = {});
 
 }  // namespace eco::eval

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/files.hpp"
+#include "common/rng.hpp"
 #include "scenario/intersection.hpp"
 #include "scenario/routes.hpp"
 #include "sumo/policy_controller.hpp"
@@ -92,7 +93,21 @@ EvalRow ScenarioEvaluator::evaluate(const scenario::ScenarioEntry& entry, int se
   if (method_ == "nominal") policy = std::make_unique<control::NominalPolicy>(config_.nominal);
   if (actor_) policy = std::make_unique<rl::LearnedPolicy>(*actor_, policy_version_);
   std::optional<sumo::PolicyController> controller;
-  if (policy) controller.emplace(*policy, scenario::kAvType, t.step_s);
+  if (policy) {
+    // Impairments get streams of their own per scenario and episode seed.
+    std::optional<control::ControlNoise> noise;
+    if (config_.control_noise.active()) {
+      noise.emplace(config_.control_noise, entry.scenario_id, static_cast<std::uint64_t>(seed));
+    }
+    std::optional<spat::ImpairedReceiver> spat_link;
+    if (config_.spat_impairments.active()) {
+      spat::Impairments imp = config_.spat_impairments;
+      imp.seed = derive_seed(imp.seed, entry.scenario_id, static_cast<std::uint64_t>(seed));
+      spat_link.emplace(imp);
+    }
+    controller.emplace(*policy, scenario::kAvType, t.step_s, std::move(noise),
+                       std::move(spat_link));
+  }
   EvalRow row{entry, method_, seed, runner.run(spec, controller ? &*controller : nullptr)};
   if (seed != 0) std::filesystem::remove(spec.route_file);
   return row;

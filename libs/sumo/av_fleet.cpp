@@ -76,6 +76,7 @@ std::vector<std::string> AvFleet::controllable() {
 }
 
 void AvFleet::apply(const std::string& id, double speed_m_s, std::optional<double> accel) {
+  if (accel && noise_) accel = noise_->perturb(id, *accel);
   libsumo::Vehicle::setSpeed(id, accel ? std::max(0.0, speed_m_s + *accel * step_s_) : -1.0);
 }
 

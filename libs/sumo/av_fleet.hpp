@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "control/control_noise.hpp"
 #include "control/perception.hpp"
 
 namespace eco::sumo {
@@ -28,13 +29,17 @@ class AvFleet {
   AvFleet(std::string av_type, double step_s);
   // The AVs with a signal ahead, in SUMO's vehicle order.
   std::vector<std::string> controllable();
-  // Applies one decision: an acceleration, or none for SUMO's driver model this step.
+  // Applies one decision: an acceleration, or none for SUMO's driver model this step. With
+  // control noise set, every commanded acceleration passes through it here, the one place where
+  // a command becomes a speed; a step left to SUMO's driver model gets none.
   void apply(const std::string& vehicle_id, double speed_m_s, std::optional<double> accel_m_s2);
+  void set_control_noise(control::ControlNoise noise) { noise_.emplace(std::move(noise)); }
 
  private:
   std::string av_type_;
   double step_s_;
   std::set<std::string> released_;
+  std::optional<control::ControlNoise> noise_;
 };
 
 }  // namespace eco::sumo

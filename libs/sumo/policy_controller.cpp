@@ -15,8 +15,12 @@ control::Perception perceive_with_spat(const std::string& id,
   return local.perception;
 }
 
-PolicyController::PolicyController(control::Policy& policy, std::string av_type, double step_s)
-    : policy_(policy), fleet_(std::move(av_type), step_s) {}
+PolicyController::PolicyController(control::Policy& policy, std::string av_type, double step_s,
+                                   std::optional<control::ControlNoise> noise,
+                                   std::optional<spat::ImpairedReceiver> spat_link)
+    : policy_(policy), fleet_(std::move(av_type), step_s), spat_link_(std::move(spat_link)) {
+  if (noise) fleet_.set_control_noise(std::move(*noise));
+}
 
 void PolicyController::before_step(double /*time_s*/) {
   if (!lights_loaded_) {
@@ -24,8 +28,12 @@ void PolicyController::before_step(double /*time_s*/) {
     lights_loaded_ = true;
   }
   const auto ids = fleet_.controllable();
+  // Through an impaired link every step's SPaT is sent, AVs or not, so that a delay of k ticks
+  // is k steps of simulated time and a lost frame leaves the previous one in the AVs' hands.
+  if (spat_link_) spat_link_->broadcast(lights_.spat(step_), step_);
+  ++step_;
   if (ids.empty()) return;
-  const auto spat = lights_.spat(tick_++);
+  const auto spat = spat_link_ ? spat_link_->received() : lights_.spat(tick_++);
   const double now = libsumo::Simulation::getTime();
   for (const auto& id : ids) {
     const control::Perception p = perceive_with_spat(id, spat, now);

@@ -2,7 +2,11 @@
 // Drives the AVs of a running simulation with a control::Policy in this process: before each
 // step every controllable AV is perceived, joined with its intersection's SPaT (encoded and
 // decoded exactly as the deployment does over DDS), and commanded.
+#include <optional>
+
+#include "control/control_noise.hpp"
 #include "control/policy.hpp"
+#include "spat/impairments.hpp"
 #include "sumo/av_fleet.hpp"
 #include "sumo/episode.hpp"
 #include "sumo/traffic_lights.hpp"
@@ -16,7 +20,11 @@ control::Perception perceive_with_spat(const std::string& vehicle_id,
 
 class PolicyController final : public AvController {
  public:
-  PolicyController(control::Policy& policy, std::string av_type, double step_s);
+  // `noise` perturbs every commanded acceleration; `spat_link` stands between the signals and the
+  // AVs' SPaT (delay, loss, timing noise). Both absent: the unimpaired evaluation.
+  PolicyController(control::Policy& policy, std::string av_type, double step_s,
+                   std::optional<control::ControlNoise> noise = {},
+                   std::optional<spat::ImpairedReceiver> spat_link = {});
   void before_step(double time_s) override;
   long commands() const { return commands_; }
 
@@ -25,7 +33,9 @@ class PolicyController final : public AvController {
   AvFleet fleet_;
   TrafficLights lights_;
   bool lights_loaded_ = false;
+  std::optional<spat::ImpairedReceiver> spat_link_;
   std::uint64_t tick_ = 0;
+  std::uint64_t step_ = 0;
   long commands_ = 0;
 };
 

@@ -29,6 +29,7 @@ struct Options {
   std::string config = ECO_DEFAULT_EVAL_CONFIG;
   std::string out;
   std::string transport = "inprocess";
+  std::vector<std::string> overrides;  // --set KEY=VALUE on the evaluation config
   int jobs = 1;
   int seeds = 1;
   bool quiet = false;
@@ -49,7 +50,7 @@ std::vector<eco::scenario::ScenarioEntry> select(const Options& o,
 
 // Worker mode: evaluates the tasks its parent sends on stdin.
 int run_worker(const Options& o, const std::vector<eco::scenario::ScenarioEntry>& scenarios) {
-  const auto config = eco::eval::load_eval_config(o.config);
+  const auto config = eco::eval::load_eval_config(o.config, o.overrides);
   eco::eval::ScenarioEvaluator evaluator(config, o.catalog, o.method, o.policy);
   return eco::eval::serve_worker([&](const eco::eval::Task& task) {
     if (task.scenario >= scenarios.size()) throw std::out_of_range("no such scenario index");
@@ -109,8 +110,13 @@ void run_through_services(const Options& o,
 
 int run_parent(const Options& o, const std::vector<eco::scenario::ScenarioEntry>& scenarios) {
   // Refuse a bad config or policy file before starting workers.
-  eco::eval::ScenarioEvaluator(eco::eval::load_eval_config(o.config), o.catalog, o.method,
-                               o.policy);
+  const auto config = eco::eval::load_eval_config(o.config, o.overrides);
+  if (o.transport == "dds" && (config.control_noise.active() || config.spat_impairments.active())) {
+    throw std::invalid_argument(
+        "control_noise and spat_impairments apply to the in-process evaluation; through DDS, "
+        "impair SPaT with eco-spat's own `impairments:`");
+  }
+  eco::eval::ScenarioEvaluator(config, o.catalog, o.method, o.policy);
   const auto out_dir = std::filesystem::absolute(o.out).parent_path();
   std::filesystem::create_directories(out_dir);
   std::vector<eco::eval::Task> tasks;
@@ -127,6 +133,7 @@ int run_parent(const Options& o, const std::vector<eco::scenario::ScenarioEntry>
                                      o.config};
   if (!o.filter.empty()) worker.insert(worker.end(), {"--filter", o.filter});
   if (!o.policy.empty()) worker.insert(worker.end(), {"--policy", o.policy});
+  for (const auto& set : o.overrides) worker.insert(worker.end(), {"--set", set});
 
   const auto start = std::chrono::steady_clock::now();
   std::map<std::pair<std::size_t, int>, std::string> payloads;
@@ -184,6 +191,9 @@ int main(int argc, char** argv) {
   app.add_option("--config", o.config, "Evaluation config (YAML)")
       ->capture_default_str()
       ->check(CLI::ExistingFile);
+  app.add_option("--set", o.overrides,
+                 "Override a key of the evaluation config, e.g. control_noise.sigma2=0.5 or "
+                 "spat_impairments.delay_ticks=4 (repeatable)");
   app.add_option("--transport", o.transport,
                  "inprocess: worker processes with SUMO and the policy in one process; dds: "
                  "through eco-simulator, eco-spat and eco-policy over DDS (one episode at a time)")

@@ -32,3 +32,10 @@ gtest_discover_tests(launch_integration_test PROPERTIES LABELS integration TIMEO
 add_test(NAME training
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/training.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(training PROPERTIES LABELS integration TIMEOUT 300)
+
+add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(report PROPERTIES LABELS integration TIMEOUT 120)
+
+add_test(NAME robustness
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(robustness PROPERTIES LABELS integration TIMEOUT 300)

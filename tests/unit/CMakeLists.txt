@@ -26,3 +26,5 @@ eco_unit_test(learn_test
   LIBS eco_learn ZLIB::ZLIB)
 eco_unit_test(rl_test SOURCES rl_test.cpp LIBS eco_rl)
 eco_unit_test(training_test SOURCES training_test.cpp LIBS eco_training)
+eco_unit_test(report_test SOURCES report_test.cpp LIBS eco_report)
+eco_unit_test(robustness_test SOURCES robustness_test.cpp LIBS eco_control)

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "config/yaml_section.hpp"
 
 namespace eco::config {
@@ -68,6 +71,30 @@ TEST(Config, MalformedYamlNamesTheLine) {
   EXPECT_TRUE(contains(m, "malformed YAML")) << m;
   EXPECT_TRUE(contains(message_of([] { load_text("- 1\n- 2\n", "list.yaml"); }), "mapping"));
   EXPECT_TRUE(contains(message_of([] { load_file("/nonexistent.yaml"); }), "cannot be read"));
+}
+
+TEST(Config, CommandLineOverridesAreValidatedLikeTheFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "eco-config-test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "eval.yaml";
+  std::ofstream(file) << "episode:\n  step_s: 0.5\nname: x\n";
+  const Section s = load_file(file, {"episode.step_s=0.25", "noise.sigma2=0.5"});
+  EXPECT_EQ(s.section("episode").number("step_s", {0, 1}), 0.25);
+  EXPECT_EQ(s.section("noise").number("sigma2", {0, 1}), 0.5);  // created by the override
+  EXPECT_EQ(s.text("name"), "x");
+  EXPECT_TRUE(
+      contains(message_of([&] {
+                 load_file(file, {"episode.step_s=7"}).section("episode").number("step_s", {0, 1});
+               }),
+               "with --set overrides"));
+  EXPECT_TRUE(contains(message_of([&] { load_file(file, {"episode.step_s"}); }), "KEY=VALUE"));
+  EXPECT_TRUE(
+      contains(message_of([&] { load_file(file, {"name.deeper=1"}); }), "is not a mapping"));
+  // A misspelt override is an unknown key like a misspelt line of the file.
+  const Section typo = load_file(file, {"nosie.sigma2=1"});
+  typo.section("episode");
+  typo.text("name");
+  EXPECT_TRUE(contains(message_of([&] { typo.reject_unknown_keys(); }), "unknown key 'nosie'"));
 }
 
 }  // namespace

@@ -1,0 +1,285 @@
+#include "report/report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <stdexcept>
+
+#include "common/csv.hpp"
+#include "common/files.hpp"
+#include "common/process.hpp"
+#include "report/comparison.hpp"
+#include "report/noise_sweep.hpp"
+#include "report/table1.hpp"
+
+namespace eco::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string num(double x) { return std::isfinite(x) ? csv::format_number(x) : "nan"; }
+
+std::string fixed(double x, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, x);
+  return b;
+}
+
+// One suite's results: IDM and every method that has a file.
+struct Suite {
+  std::string name;
+  std::optional<ResultsFile> idm;
+  std::map<std::string, ResultsFile> methods;
+  std::string idm_missing;
+};
+
+Suite load_suite(const fs::path& dir, const std::string& name, std::ostream& log) {
+  Suite s{name, {}, {}, ""};
+  const fs::path idm = dir / (name + "-idm.csv");
+  if (!fs::exists(idm)) {
+    s.idm_missing = "no IDM results file " + idm.string();
+    return s;
+  }
+  s.idm = read_results(idm);
+  log << "eco-report: " << idm.string() << ": " << s.idm->rows.size() << " rows\n";
+  for (const auto& m : table1_methods()) {
+    const fs::path file = dir / (name + "-" + m.method + ".csv");
+    if (!fs::exists(file)) continue;
+    s.methods.emplace(m.method, read_results(file));
+    log << "eco-report: " << file.string() << ": " << s.methods.at(m.method).rows.size()
+        << " rows\n";
+  }
+  return s;
+}
+
+std::vector<MethodResults> pair_suite(const Suite& s, const fs::path& dir) {
+  std::vector<MethodResults> out;
+  for (const auto& m : table1_methods()) {
+    MethodResults r{m.method, std::nullopt, ""};
+    const auto it = s.methods.find(m.method);
+    if (!s.idm) {
+      r.missing = s.idm_missing;
+    } else if (it == s.methods.end()) {
+      r.missing = "no results file " + (dir / (s.name + "-" + m.method + ".csv")).string();
+    } else {
+      if (it->second.method != m.method) {
+        throw std::runtime_error(it->second.source.string() + ": holds method '" +
+                                 it->second.method + "', not " + m.method);
+      }
+      r.pairs = pair_with_baseline(it->second, *s.idm);
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+PairFilter split_is(const std::string& split) {
+  return [split](const Paired& p) { return p.method.row.split == split; };
+}
+
+// profiles.csv: per scenario the context vector and each method's emission benefit (the
+// negated CO2 change, higher is better), for the t-SNE performance profiles.
+std::string profiles_csv(const std::vector<MethodResults>& methods) {
+  std::string out = "scenario_id,approach_id,penetration,left_turn";
+  for (const auto& c : context_columns()) out += "," + c;
+  out += ",method,co2_benefit_pct\n";
+  for (const auto& m : methods) {
+    if (!m.pairs || (m.method != "nominal" && m.method != "mrtl")) continue;
+    for (const auto& p : *m.pairs) {
+      const double a = value(p.method, Metric::co2), b = value(p.baseline, Metric::co2);
+      if (!std::isfinite(a) || !std::isfinite(b) || !(b > 0.0)) continue;
+      const ResultRow& r = p.method.row;
+      std::vector<std::string> f = {r.scenario_id, r.approach_id, num(r.penetration), r.left_turn};
+      for (const double x : r.context) f.push_back(num(x));
+      f.push_back(m.method);
+      f.push_back(num(-100.0 * (a - b) / b));
+      out += csv::join_row(f) + "\n";
+    }
+  }
+  return out;
+}
+
+void run_plot(const ReportOptions& o, const std::vector<std::string>& args, std::ostream& log) {
+  std::vector<std::string> argv = {o.python, o.plots_script.string()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  // The image is the last argument of `profiles` and the first of `noise`.
+  log << "eco-report: plotting " << (args[0] == "profiles" ? args.back() : args[1]) << "\n";
+  const ProcessResult r = run_process(argv);
+  if (r.exit_code != 0) {
+    throw std::runtime_error("plotting failed (" + o.plots_script.string() + " " + args[0] +
+                             "):\n" + r.output);
+  }
+}
+
+struct Cost {
+  std::string markdown;
+  std::string csv;
+};
+
+Cost cost_of(const fs::path& results_dir, const std::vector<const ResultsFile*>& files) {
+  Cost c;
+  c.csv = "stage,wall_s,episodes,episode_wall_s\n";
+  c.markdown =
+      "| stage | wall time | episodes | episode time summed over workers |\n"
+      "| --- | --- | --- | --- |\n";
+  const fs::path stages = results_dir / "stages.csv";
+  if (fs::exists(stages)) {
+    const csv::Table t = csv::read_file(stages);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double wall = t.number(i, "wall_s");
+      c.csv += csv::join_row({t.cell(i, "stage"), num(wall), "", ""}) + "\n";
+      c.markdown += "| " + t.cell(i, "stage") + " | " + fixed(wall, 0) + " s | | |\n";
+    }
+  }
+  for (const ResultsFile* f : files) {
+    double episode = 0.0;
+    for (const auto& r : f->rows) episode += r.wall_s;
+    const std::string name = f->source.filename().string();
+    c.csv += csv::join_row({"episodes:" + name, "", std::to_string(f->rows.size()), num(episode)}) +
+             "\n";
+    c.markdown += "| episodes of " + name + " | | " + std::to_string(f->rows.size()) + " | " +
+                  fixed(episode, 0) + " s |\n";
+  }
+  return c;
+}
+
+std::string sweep_markdown(const std::vector<SweepPoint>& points) {
+  std::string out =
+      "| impairment | level | method | scenarios | CO2 g/veh | IDM CO2 g/veh | change "
+      "vs IDM (per scenario) | pooled |\n| --- | --- | --- | --- | --- | --- | --- "
+      "| --- |\n";
+  for (const auto& p : points) {
+    char line[320];
+    std::snprintf(line, sizeof line, "| %s | %g | %s | %zu | %.2f | %.2f | %+.2f %% | %+.2f %% |\n",
+                  p.axis.c_str(), p.level, p.method.c_str(), p.scenarios, p.co2_g_per_veh,
+                  p.idm_co2_g_per_veh, p.change.mean_pct, p.change.pooled_pct);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string splice_readme(const std::string& readme, const std::string& body,
+                          const std::string& name) {
+  const auto begin = readme.find(kReadmeBegin);
+  const auto end = readme.find(kReadmeEnd);
+  if (begin == std::string::npos || end == std::string::npos || end < begin) {
+    throw std::runtime_error(name + ": needs the lines '" + std::string(kReadmeBegin) + "' and '" +
+                             kReadmeEnd + "', in that order, around the results");
+  }
+  const auto after_begin = begin + std::string(kReadmeBegin).size();
+  return readme.substr(0, after_begin) + "\n" + body + readme.substr(end);
+}
+
+void write_report(const ReportOptions& o, std::ostream& log) {
+  const PaperTable paper = load_paper_table(o.paper_table);
+  const Suite main = load_suite(o.results_dir, "paper", log);
+  if (!main.idm) throw std::runtime_error(main.idm_missing + " (the baseline of every table)");
+  const Suite wide = load_suite(o.results_dir, "wide", log);
+  const auto main_pairs = pair_suite(main, o.results_dir);
+  const auto wide_pairs = pair_suite(wide, o.results_dir);
+  fs::create_directories(o.out_dir);
+
+  log << "eco-report: tables (bootstrap: " << o.bootstrap.resamples << " resamples)\n";
+  const BootstrapOptions& bs = o.bootstrap;
+  const Table1 all = build_table1("all", "neuralmoves", main_pairs, {}, paper, bs);
+  const Table1 hbefa = build_table1("all", "hbefa", main_pairs, {}, paper, bs);
+  const Table1 train =
+      build_table1("train", "neuralmoves", main_pairs, split_is("train"), paper, bs);
+  const Table1 test = build_table1("test", "neuralmoves", main_pairs, split_is("test"), paper, bs);
+  const Table1 wider = build_table1("out-of-range", "neuralmoves", wide_pairs, {}, paper, bs);
+  std::string csv = table1_csv_header();
+  for (const Table1* t : {&all, &hbefa, &train, &test, &wider}) csv += table1_csv_rows(*t);
+  write_file_atomically(o.out_dir / "table1.csv", csv);
+  write_file_atomically(o.out_dir / "table1.md", table1_markdown(all));
+
+  log << "eco-report: performance profiles\n";
+  write_file_atomically(o.out_dir / "profiles.csv", profiles_csv(main_pairs));
+
+  log << "eco-report: noise sweeps\n";
+  const auto sweeps = read_sweeps(o.results_dir / "noise", *main.idm, bs);
+  for (const auto& axis : sweep_axes()) {
+    write_file_atomically(o.out_dir / (axis.figure + ".csv"), sweep_csv(sweeps, axis.name));
+  }
+
+  std::vector<const ResultsFile*> files = {&*main.idm};
+  for (const auto& [m, f] : main.methods) files.push_back(&f);
+  if (wide.idm) files.push_back(&*wide.idm);
+  for (const auto& [m, f] : wide.methods) files.push_back(&f);
+  const Cost cost = cost_of(o.results_dir, files);
+  write_file_atomically(o.out_dir / "cost.csv", cost.csv);
+
+  if (o.plots) {
+    run_plot(o,
+             {"profiles", (o.out_dir / "profiles.csv").string(),
+              (o.out_dir / "figure3-profiles.png").string()},
+             log);
+    std::vector<std::string> noise = {"noise", (o.out_dir / "figure4-noise.png").string()};
+    std::vector<std::string> spat = {"noise", (o.out_dir / "figure4-spat.png").string()};
+    for (const auto& axis : sweep_axes()) {
+      auto& target = axis.name.starts_with("spat") ? spat : noise;
+      target.push_back((o.out_dir / (axis.figure + ".csv")).string());
+      target.push_back(axis.label);
+    }
+    run_plot(o, noise, log);
+    run_plot(o, spat, log);
+  }
+
+  // The Markdown report; `images` is the path from the Markdown file to the report folder.
+  const auto markdown = [&](const std::string& images) {
+    std::string md;
+    md +=
+        "Generated by `eco-report` from eco-eval's results (`deploy/eco.sh report` regenerates "
+        "everything); numbers are changes versus IDM on the same scenarios. **Per scenario**: "
+        "the change 100 (m − b) / b of each scenario, averaged over scenarios (every scenario "
+        "weighs the same). **Pooled**: the change of the summed values, 100 (Σm − Σb) / Σb "
+        "(busy scenarios weigh more). Intervals: 95 % percentile bootstrap over scenarios (" +
+        std::to_string(bs.resamples) + " resamples, seed " + std::to_string(bs.seed) +
+        "); *improved*: share of scenarios strictly better than IDM. "
+        "*IntersectionZoo rule*: a scenario whose throughput falls below IDM's gets no "
+        "emission reduction (its CO2 change counts as 0 when it would be negative). Scenarios "
+        "without counted trips leave CO2 and speed out; seeds are averaged per scenario first."
+        " Paper numbers: `configs/report/paper-table1.yaml`.\n\n";
+    md += "### Table 1: the paper's suite (train and test), NeuralMOVES CO2\n\n" +
+          table1_markdown(all) + "\n";
+    md += "### Held-out and out-of-range scenarios\n\n";
+    md += "Train split:\n\n" + table1_markdown(train) +
+          "\nTest split (held out from "
+          "training):\n\n" +
+          table1_markdown(test) +
+          "\nOut-of-range set (`configs/scenarios/wide.yaml`: contexts outside the training "
+          "ranges):\n\n" +
+          (wide.idm ? table1_markdown(wider) : "not evaluated — " + wide.idm_missing + ".\n") +
+          "\n";
+    md += "### Second emission model: SUMO's HBEFA3 CO2\n\n" + table1_markdown(hbefa) + "\n";
+    md +=
+        "### Performance profiles (Figure 3)\n\nt-SNE of the scenarios' context vectors "
+        "(lane length, inflow, speed limit, lanes, green, red, left-turn treatment, "
+        "penetration; standardised), coloured by emission benefit versus IDM (blue: less CO2); "
+        "nominal above, MRTL below; (a) 20 % penetration, (b) protected and (c) unprotected "
+        "left turns (both penetrations). Data: `profiles.csv`.\n\n![performance profiles](" +
+        images + "figure3-profiles.png)\n\n";
+    md +=
+        "### Noise robustness (Figure 4)\n\nControl noise N(0, σ²) drawn for every command and "
+        "bias noise N(μ, 0.3) drawn once per AV, added to the commanded accelerations; SPaT "
+        "delay and loss on the in-process SPaT join. Data: `noise-*.csv`.\n\n![control and "
+        "bias noise](" +
+        images + "figure4-noise.png)\n![SPaT delay and loss](" + images + "figure4-spat.png)\n\n" +
+        (sweeps.empty() ? std::string("No sweep results.\n") : sweep_markdown(sweeps)) + "\n";
+    md += "### Cost on this machine\n\n" + cost.markdown;
+    return md;
+  };
+  write_file_atomically(o.out_dir / "README.md", "# Reproduced results\n\n" + markdown(""));
+  if (!o.readme.empty()) {
+    const fs::path rel =
+        fs::relative(fs::absolute(o.out_dir), fs::absolute(o.readme).parent_path());
+    write_file_atomically(o.readme, splice_readme(read_text_file(o.readme),
+                                                  markdown(rel.string() + "/"), o.readme.string()));
+    log << "eco-report: results section of " << o.readme.string() << " rewritten\n";
+  }
+  log << "eco-report: report in " << o.out_dir.string() << "\n";
+}
+
+}  // namespace eco::report

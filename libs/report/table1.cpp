@@ -1,0 +1,187 @@
+#include "report/table1.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/csv.hpp"
+#include "config/yaml_section.hpp"
+
+namespace eco::report {
+
+PaperTable load_paper_table(const std::filesystem::path& file) {
+  const config::Section root = config::load_file(file);
+  PaperTable t;
+  t.source = root.text("source");
+  const config::Section methods = root.section("methods");
+  for (const auto& m : table1_methods()) {
+    const config::Section method = methods.section(m.method);
+    for (const double pen : table1_penetrations()) {
+      const std::string key = pen < 0.5 ? "p20" : "p100";
+      const config::Section cell = method.section(key);
+      for (const char* metric : {"co2", "speed", "throughput"}) {
+        t.cells[{m.method, pen, metric}] = cell.number(metric, {-1000, 1000});
+      }
+      cell.reject_unknown_keys();
+    }
+    method.reject_unknown_keys();
+  }
+  methods.reject_unknown_keys();
+  root.reject_unknown_keys();
+  return t;
+}
+
+const std::vector<MethodLabel>& table1_methods() {
+  static const std::vector<MethodLabel> m = {
+      {"mtl", "Multi-task learning"}, {"nominal", "Nominal policy"}, {"mrtl", "MRTL"}};
+  return m;
+}
+
+const std::vector<double>& table1_penetrations() {
+  static const std::vector<double> p = {0.2, 1.0};
+  return p;
+}
+
+namespace {
+
+Metric emission_metric(const std::string& model) {
+  return model == "hbefa" ? Metric::sumo_co2 : Metric::co2;
+}
+
+std::string label_of(const std::string& method) {
+  for (const auto& m : table1_methods()) {
+    if (m.method == method) return m.label;
+  }
+  return method;
+}
+
+std::string pct(double x) {
+  if (!std::isfinite(x)) return "–";
+  char b[32];
+  std::snprintf(b, sizeof b, "%+.2f %%", x);
+  return b;
+}
+
+std::string num(double x) { return std::isfinite(x) ? csv::format_number(x) : "nan"; }
+
+const Cell* find(const Table1& t, const std::string& method, double pen, const std::string& m) {
+  for (const auto& c : t.cells) {
+    if (c.method == method && c.penetration == pen && c.metric == m) return &c;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+Table1 build_table1(std::string set, std::string emission_model, std::vector<MethodResults> methods,
+                    const PairFilter& keep, const PaperTable& paper,
+                    const BootstrapOptions& bootstrap) {
+  Table1 t{std::move(set), std::move(emission_model), std::move(methods), {}};
+  const Metric emission = emission_metric(t.emission_model);
+  for (const auto& m : t.methods) {
+    if (!m.pairs) continue;
+    for (const double pen : table1_penetrations()) {
+      const PairFilter at_pen = [&](const Paired& p) {
+        return std::abs(p.method.row.penetration - pen) < 1e-9 && (!keep || keep(p));
+      };
+      const auto paper_cell = [&](const std::string& metric) -> std::optional<double> {
+        const auto it = paper.cells.find({m.method, pen, metric});
+        if (it == paper.cells.end()) return std::nullopt;
+        return it->second;
+      };
+      t.cells.push_back({m.method, pen, "co2",
+                         metric_change(*m.pairs, emission, at_pen, false, bootstrap),
+                         paper_cell("co2")});
+      t.cells.push_back({m.method,
+                         pen,
+                         "co2_zoo",
+                         metric_change(*m.pairs, emission, at_pen, true, bootstrap),
+                         {}});
+      t.cells.push_back({m.method, pen, "speed",
+                         metric_change(*m.pairs, Metric::speed, at_pen, false, bootstrap),
+                         paper_cell("speed")});
+      t.cells.push_back({m.method, pen, "throughput",
+                         metric_change(*m.pairs, Metric::throughput, at_pen, false, bootstrap),
+                         paper_cell("throughput")});
+    }
+  }
+  return t;
+}
+
+std::string table1_markdown(const Table1& t) {
+  std::string out =
+      "| method | 20 %: CO2 ↓ | speed ↑ | throughput ↑ | 100 %: CO2 ↓ | speed ↑ | throughput ↑ |\n"
+      "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& m : t.methods) {
+    out += "| " + label_of(m.method) + " |";
+    for (const double pen : table1_penetrations()) {
+      for (const char* metric : {"co2", "speed", "throughput"}) {
+        const Cell* c = find(t, m.method, pen, metric);
+        out += c ? " " + pct(c->stats.mean_pct) + " (pooled " + pct(c->stats.pooled_pct) + ") |"
+                 : " not evaluated |";
+      }
+    }
+    out += "\n";
+  }
+  for (const auto& m : t.methods) {
+    if (!m.pairs) continue;
+    bool any = false;
+    std::string row = "| " + label_of(m.method) + " (paper) |";
+    for (const double pen : table1_penetrations()) {
+      for (const char* metric : {"co2", "speed", "throughput"}) {
+        const Cell* c = find(t, m.method, pen, metric);
+        any = any || (c && c->paper_pct);
+        row += " " + (c && c->paper_pct ? pct(*c->paper_pct) : std::string("–")) + " |";
+      }
+    }
+    if (any) out += row + "\n";
+  }
+  for (const auto& m : t.methods) {
+    if (!m.pairs) out += "\n" + label_of(m.method) + ": not evaluated — " + m.missing + ".\n";
+  }
+  out +=
+      "\n| method | penetration | metric | scenarios | per-scenario mean [95 % CI] | pooled [95 % "
+      "CI] | median | improved | paper |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- "
+      "|\n";
+  char line[512];
+  for (const auto& c : t.cells) {
+    const auto& s = c.stats;
+    std::snprintf(line, sizeof line,
+                  "| %s | %.0f %% | %s | %zu | %s [%s, %s] | %s [%s, %s] | %s | %.1f %% | %s |\n",
+                  label_of(c.method).c_str(), 100.0 * c.penetration,
+                  c.metric == "co2_zoo" ? "CO2, IntersectionZoo rule" : c.metric.c_str(), s.n,
+                  pct(s.mean_pct).c_str(), pct(s.mean_lo).c_str(), pct(s.mean_hi).c_str(),
+                  pct(s.pooled_pct).c_str(), pct(s.pooled_lo).c_str(), pct(s.pooled_hi).c_str(),
+                  pct(s.median_pct).c_str(), 100.0 * s.share_improved,
+                  c.paper_pct ? pct(*c.paper_pct).c_str() : "–");
+    out += line;
+  }
+  return out;
+}
+
+std::string table1_csv_header() {
+  return "set,emission_model,method,penetration,metric,status,scenarios,mean_pct,mean_lo_pct,"
+         "mean_hi_pct,pooled_pct,pooled_lo_pct,pooled_hi_pct,median_pct,share_improved,paper_pct\n";
+}
+
+std::string table1_csv_rows(const Table1& t) {
+  std::string out;
+  for (const auto& m : t.methods) {
+    if (m.pairs) continue;
+    for (const double pen : table1_penetrations()) {
+      out += csv::join_row({t.set, t.emission_model, m.method, num(pen), "co2", "not_evaluated",
+                            "0", "", "", "", "", "", "", "", "", ""}) +
+             "\n";
+    }
+  }
+  for (const auto& c : t.cells) {
+    const auto& s = c.stats;
+    out += csv::join_row({t.set, t.emission_model, c.method, num(c.penetration), c.metric, "ok",
+                          std::to_string(s.n), num(s.mean_pct), num(s.mean_lo), num(s.mean_hi),
+                          num(s.pooled_pct), num(s.pooled_lo), num(s.pooled_hi), num(s.median_pct),
+                          num(s.share_improved), c.paper_pct ? num(*c.paper_pct) : ""}) +
+           "\n";
+  }
+  return out;
+}
+
+}  // namespace eco::report
