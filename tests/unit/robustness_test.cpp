@@ -117,8 +117,9 @@ TEST(SpatImpairments, LostFramesLeaveThePreviousOne) {
     first.broadcast({{"C", frame(t)}}, t);
     again.broadcast({{"C", frame(t)}}, t);
     EXPECT_EQ(first.received().size(), again.received().size());
-    if (!first.received().empty())
+    if (!first.received().empty()) {
       EXPECT_EQ(first.received().at("C").timestamp_s, again.received().at("C").timestamp_s);
+    }
   }
 }
 
