@@ -17,7 +17,8 @@
 #   ECO_REPORT_OUT       report folder (default docs/results)
 #   ECO_REPORT_README    Markdown file whose results section is rewritten (default README.md;
 #                        empty: none)
-# Learned methods run where their policy files exist, configs/policies/<method>-p20/policy.eco
+#   ECO_POLICY_DIR       trained policies (default configs/policies)
+# Learned methods run where their policy files exist, $ECO_POLICY_DIR/<method>-p20/policy.eco
 # for 20 % penetration and -p100 for 100 %; a method missing either is skipped, and the report
 # says it was not evaluated.
 set -euo pipefail
@@ -31,6 +32,7 @@ config="${ECO_EVAL_CONFIG:-$root/configs/eval/default.yaml}"
 work="${ECO_REPORT_WORK:-$root/out/report}"
 report_out="${ECO_REPORT_OUT:-$root/docs/results}"
 readme="${ECO_REPORT_README-$root/README.md}"
+policies="${ECO_POLICY_DIR:-$root/configs/policies}"
 results="$work/results"
 scen="$build/services/scenarios/eco-scenarios"
 eval_="$build/services/eval/eco-eval"
@@ -60,7 +62,7 @@ end() {
     >> "$results/stages.csv"
 }
 
-policy_of() { echo "$root/configs/policies/$1-p$2/policy.eco"; }
+policy_of() { echo "$policies/$1-p$2/policy.eco"; }
 methods=(idm nominal)
 for m in mrtl mtl; do
   if [ -f "$(policy_of "$m" 20)" ] && [ -f "$(policy_of "$m" 100)" ]; then
@@ -75,12 +77,10 @@ done
 evaluate() {
   local method="$1" catalog="$2" out="$3"
   shift 3
-  local filter=""
-  local args=("$@")
-  for ((i = 0; i < ${#args[@]}; i++)); do
-    if [ "${args[i]}" = "--filter" ]; then filter="${args[i + 1]},"; unset 'args[i]' 'args[i+1]'; fi
+  local filter="" args=()
+  while [ $# -gt 0 ]; do
+    if [ "$1" = "--filter" ]; then filter="$2,"; shift 2; else args+=("$1"); shift; fi
   done
-  args=("${args[@]+"${args[@]}"}")
   if [ "$method" = idm ] || [ "$method" = nominal ]; then
     "$eval_" --catalog "$catalog" --method "$method" --config "$config" --jobs "$jobs" \
       ${filter:+--filter "${filter%,}"} --out "$out" "${args[@]+"${args[@]}"}" >/dev/null
@@ -124,7 +124,8 @@ last=$(awk -F, -v n="$noise_approaches" '
 sweep_filter="split=test,approach_id<=$last"
 for m in "${methods[@]}"; do
   [ "$m" = nominal ] || [ "$m" = mrtl ] || continue
-  begin "noise sweeps of $m ($sweep_filter)"
+  begin "noise sweeps of $m"
+  echo "   on $sweep_filter" >&2
   evaluate "$m" "$catalog" "$results/noise/$m-none-0.csv" --filter "$sweep_filter"
   for x in "${sigma2_levels[@]}"; do
     evaluate "$m" "$catalog" "$results/noise/$m-sigma2-$x.csv" --filter "$sweep_filter" \

@@ -185,11 +185,13 @@ void write_report(const ReportOptions& o, std::ostream& log) {
   log << "eco-report: tables (bootstrap: " << o.bootstrap.resamples << " resamples)\n";
   const BootstrapOptions& bs = o.bootstrap;
   const Table1 all = build_table1("all", "neuralmoves", main_pairs, {}, paper, bs);
-  const Table1 hbefa = build_table1("all", "hbefa", main_pairs, {}, paper, bs);
+  const Table1 hbefa = build_table1("all", "hbefa", main_pairs, {}, PaperTable{}, bs);
+  // The paper's numbers are over its whole suite with NeuralMOVES: beside that table only.
+  const PaperTable none;
   const Table1 train =
-      build_table1("train", "neuralmoves", main_pairs, split_is("train"), paper, bs);
-  const Table1 test = build_table1("test", "neuralmoves", main_pairs, split_is("test"), paper, bs);
-  const Table1 wider = build_table1("out-of-range", "neuralmoves", wide_pairs, {}, paper, bs);
+      build_table1("train", "neuralmoves", main_pairs, split_is("train"), none, bs);
+  const Table1 test = build_table1("test", "neuralmoves", main_pairs, split_is("test"), none, bs);
+  const Table1 wider = build_table1("out-of-range", "neuralmoves", wide_pairs, {}, none, bs);
   std::string csv = table1_csv_header();
   for (const Table1* t : {&all, &hbefa, &train, &test, &wider}) csv += table1_csv_rows(*t);
   write_file_atomically(o.out_dir / "table1.csv", csv);

@@ -99,9 +99,10 @@ def noise(out, pairs):
             continue
         idm = {}
         for method in sorted({r["method"] for r in rows}):
-            mine = sorted((float(r["level"]), float(r["co2_g_per_veh"]), float(r["idm_co2_g_per_veh"]))
-                          for r in rows if r["method"] == method)
-            ax.plot([m[0] for m in mine], [m[1] for m in mine], marker="o", label=method)
+            mine = sorted((float(r["level"]), float(r["co2_g_per_veh"]),
+                           float(r["idm_co2_g_per_veh"])) for r in rows if r["method"] == method)
+            ax.plot([m[0] for m in mine], [m[1] for m in mine], marker="o",
+                    label=dict(METHODS).get(method, method))
             for level, _, ref in mine:
                 idm.setdefault(level, ref)
         levels = sorted(idm)
