@@ -107,8 +107,10 @@ void run_plot(const ReportOptions& o, const std::vector<std::string>& args, std:
   log << "eco-report: plotting " << (args[0] == "profiles" ? args.back() : args[1]) << "\n";
   const ProcessResult r = run_process(argv);
   if (r.exit_code != 0) {
-    throw std::runtime_error("plotting failed (" + o.plots_script.string() + " " + args[0] +
-                             "):\n" + r.output);
+    // Usually matplotlib or scikit-learn missing from that interpreter: say which one ran.
+    throw std::runtime_error("plotting failed (" + o.python + " " + o.plots_script.string() + " " +
+                             args[0] + "; needs python3-matplotlib and python3-sklearn):\n" +
+                             r.output);
   }
 }
 
