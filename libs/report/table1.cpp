@@ -107,7 +107,7 @@ Table1 build_table1(std::string set, std::string emission_model, std::vector<Met
   return t;
 }
 
-std::string table1_markdown(const Table1& t) {
+std::string table1_markdown(const Table1& t, bool details) {
   std::string out =
       "| method | 20 %: CO2 ↓ | speed ↑ | throughput ↑ | 100 %: CO2 ↓ | speed ↑ | throughput ↑ |\n"
       "| --- | --- | --- | --- | --- | --- | --- |\n";
@@ -136,8 +136,21 @@ std::string table1_markdown(const Table1& t) {
     if (any) out += row + "\n";
   }
   for (const auto& m : t.methods) {
+    if (!m.pairs) continue;
+    std::string row = "| " + label_of(m.method) + ", IntersectionZoo rule |";
+    for (const double pen : table1_penetrations()) {
+      const Cell* c = find(t, m.method, pen, "co2_zoo");
+      row += " " +
+             (c ? pct(c->stats.mean_pct) + " (pooled " + pct(c->stats.pooled_pct) + ")"
+                : std::string("–")) +
+             " | | |";
+    }
+    out += row + "\n";
+  }
+  for (const auto& m : t.methods) {
     if (!m.pairs) out += "\n" + label_of(m.method) + ": not evaluated — " + m.missing + ".\n";
   }
+  if (!details) return out;
   out +=
       "\n| method | penetration | metric | scenarios | per-scenario mean [95 % CI] | pooled [95 % "
       "CI] | median | improved | paper |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- "

@@ -55,8 +55,9 @@ Table1 build_table1(std::string set, std::string emission_model, std::vector<Met
                     const BootstrapOptions& bootstrap);
 
 // The paper's layout: a row per method, per-scenario mean / pooled in each cell, the paper's
-// numbers as rows of their own; then every cell's details.
-std::string table1_markdown(const Table1& table);
+// numbers and the emission cells under IntersectionZoo's rule as rows of their own; then, with
+// `details`, every cell's median, share improved and bootstrap intervals.
+std::string table1_markdown(const Table1& table, bool details = true);
 // Long form: one line per cell (header from table1_csv_header()).
 std::string table1_csv_header();
 std::string table1_csv_rows(const Table1& table);

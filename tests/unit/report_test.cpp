@@ -139,6 +139,11 @@ TEST(ReportTable, CellsCarryBothFormsAndThePapersNumbers) {
   const std::string md = table1_markdown(t);
   EXPECT_NE(md.find("-6.67 % (pooled -2.50 %)"), std::string::npos) << md;
   EXPECT_NE(md.find("not evaluated — no results file x/paper-mtl.csv"), std::string::npos);
+  EXPECT_NE(md.find("| Nominal policy, IntersectionZoo rule | +0.00 % (pooled +2.50 %) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| per-scenario mean [95 % CI] |"), std::string::npos);
+  EXPECT_EQ(table1_markdown(t, false).find("| per-scenario mean [95 % CI] |"), std::string::npos);
   const std::string csv = table1_csv_rows(t);
   EXPECT_NE(csv.find("all,neuralmoves,mtl,0.2,co2,not_evaluated"), std::string::npos) << csv;
 }
