@@ -4,6 +4,7 @@
 #include <cmath>
 #include <regex>
 #include <stdexcept>
+#include <tuple>
 
 #include "common/csv.hpp"
 
@@ -60,6 +61,17 @@ std::vector<SweepPoint> read_sweeps(const std::filesystem::path& dir, const Resu
     p.idm_co2_g_per_veh = idm_sum / static_cast<double>(p.scenarios);
     points.push_back(p);
   }
+  // By method, then axis in the figures' order (the unimpaired run first), then level.
+  const auto rank = [](const std::string& axis) {
+    for (std::size_t i = 0; i < sweep_axes().size(); ++i) {
+      if (sweep_axes()[i].name == axis) return static_cast<int>(i);
+    }
+    return -1;  // none
+  };
+  std::stable_sort(points.begin(), points.end(), [&](const SweepPoint& a, const SweepPoint& b) {
+    return std::make_tuple(a.method, rank(a.axis), a.level) <
+           std::make_tuple(b.method, rank(b.axis), b.level);
+  });
   return points;
 }
 
