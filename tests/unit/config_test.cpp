@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -74,7 +75,8 @@ TEST(Config, MalformedYamlNamesTheLine) {
 }
 
 TEST(Config, CommandLineOverridesAreValidatedLikeTheFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "eco-config-test";
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("eco-config-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / "eval.yaml";
   std::ofstream(file) << "episode:\n  step_s: 0.5\nname: x\n";
@@ -95,6 +97,7 @@ TEST(Config, CommandLineOverridesAreValidatedLikeTheFile) {
   typo.section("episode");
   typo.text("name");
   EXPECT_TRUE(contains(message_of([&] { typo.reject_unknown_keys(); }), "unknown key 'nosie'"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

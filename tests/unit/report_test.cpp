@@ -1,5 +1,6 @@
 // The report's statistics on small synthetic results whose numbers are worked out by hand.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -26,9 +27,22 @@ const char* kHeader =
     "speed_limit_m_s,lanes,green_s,red_s,left_turn,co2_g_per_veh,sumo_co2_g_per_veh,"
     "mean_speed_m_s,throughput_veh_h,vehicles_counted,wall_s\n";
 
+// Per process, as ctest runs the cases in parallel, each in its own process; removed at exit.
+const fs::path& scratch_dir() {
+  struct Scratch {
+    fs::path dir = fs::temp_directory_path() / ("eco-report-test-" + std::to_string(::getpid()));
+    ~Scratch() {
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  };
+  static const Scratch scratch;
+  return scratch.dir;
+}
+
 fs::path write_results(const std::string& name, const std::string& method,
                        const std::vector<Row>& rows, const char* header = kHeader) {
-  const fs::path dir = fs::temp_directory_path() / "eco-report-test";
+  const fs::path dir = scratch_dir();
   fs::create_directories(dir);
   const fs::path file = dir / name;
   std::ofstream out(file);
