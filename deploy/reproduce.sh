@@ -122,7 +122,9 @@ last=$(awk -F, -v n="$noise_approaches" '
   $s == "test" && !seen[$a]++ { if (++k == n) { print $a; exit } last = $a }
   END { if (k < n) print last }' "$catalog")
 sweep_filter="split=test,approach_id<=$last"
+[ -n "$last" ] || echo "skipping the noise sweeps: the paper suite has no test approach" >&2
 for m in "${methods[@]}"; do
+  [ -n "$last" ] || break
   [ "$m" = nominal ] || [ "$m" = mrtl ] || continue
   begin "noise sweeps of $m"
   echo "   on $sweep_filter" >&2
