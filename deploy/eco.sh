@@ -11,7 +11,7 @@
 #   deploy/eco.sh bench     install + build, then the benchmarks (full suite: slow)
 #   deploy/eco.sh report    install + build, then the results report from scratch: suites, every
 #                           method evaluated, noise sweeps, docs/results and README's Results
-#                           (deploy/reproduce.sh; about an hour on 2 cores)
+#                           (deploy/reproduce.sh; 25-70 min on 2 cores)
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
