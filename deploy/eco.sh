@@ -12,6 +12,9 @@
 #   deploy/eco.sh bench     install + build, then the benchmarks (full suite: slow)
 #   deploy/eco.sh train     install + build, then the paper suite and the four trained policies
 #                           (MRTL and MTL at 20 % and 100 %) into configs/policies/<run>/
+#   deploy/eco.sh report    install + build, then the results report from scratch: suites, every
+#                           method evaluated, noise sweeps, docs/results and README's Results
+#                           (deploy/reproduce.sh; 25-70 min on 2 cores)
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -28,6 +31,7 @@ packages=(
   iproute2
   libcpp-httplib-dev
   chromium
+  python3-matplotlib python3-sklearn
 )
 # npm runs the browser test's driver: Debian's unless a Node.js with its own npm is installed
 # already (NodeSource's nodejs conflicts with Debian's npm).
@@ -114,6 +118,10 @@ bench() {
   "$root/tests/bench/deployment_bench.sh" "$build"
 }
 
+report() {
+  ECO_JOBS="$jobs" "$root/deploy/reproduce.sh" "$build"
+}
+
 case "${1:-}" in
   install) install ;;
   build) build ;;
@@ -122,5 +130,6 @@ case "${1:-}" in
   test) install; build; test_all ;;
   bench) install; build; bench ;;
   train) install; build; train ;;
-  *) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+  report) install; build; report ;;
+  *) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
 esac

@@ -37,3 +37,10 @@ set_tests_properties(training PROPERTIES LABELS integration TIMEOUT 300)
 add_test(NAME training_netns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/training_netns.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(training_netns PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+add_test(NAME report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(report PROPERTIES LABELS integration TIMEOUT 120)
+
+add_test(NAME robustness
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/robustness.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(robustness PROPERTIES LABELS integration TIMEOUT 300)
