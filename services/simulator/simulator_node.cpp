@@ -214,8 +214,9 @@ void DdsLockstep::before_step(double /*time_s*/) {
     if (fallback_) {
       if (!spat) spat = lights_.spat(tick_);
       const auto frame = spat->find(a.intersection_id);
-      if (frame != spat->end())
-        a.perception.signal = spat::decode_timing(frame->second, a.signal_group, now);
+      if (frame != spat->end()) {
+        control::join_spat(a.perception, frame->second, a.signal_group, now);
+      }
       accel = fallback_->acceleration(a.perception);
     }
     fleet_.apply(a.vehicle_id, a.perception.speed_m_s, accel);
