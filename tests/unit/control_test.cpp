@@ -71,6 +71,20 @@ MovementTiming via_spat(const SignalPlan& plan, std::size_t phase, double remain
   return spat::decode_timing(spat::encode_spat(c, 7, now), static_cast<int>(link), now);
 }
 
+// The generated protected-left program: 9 phases; links 0-1 (through) 27 s green, 3 s yellow,
+// 28 s red; link 2 (the protected left) its own 7 s green before them.
+SignalPlan protected_left_plan() {
+  return {{{7, "rrG"},
+           {3, "rry"},
+           {2, "rrr"},
+           {27, "GGr"},
+           {3, "yyr"},
+           {2, "rrr"},
+           {9, "rrr"},
+           {3, "rrr"},
+           {2, "rrr"}}};
+}
+
 // Link 0: 27 s green, 3 s yellow, 30 s red.
 spat::SignalPlan plan() { return {{{27, "G"}, {3, "y"}, {2, "r"}, {26, "r"}, {2, "r"}}}; }
 
@@ -101,16 +115,8 @@ TEST(SignalPlan, NeverGreenAndBadIndices) {
 }
 
 TEST(Spat, DecodedTimingMatchesThePlanForEveryPhaseAndLink) {
-  // The generated protected-left program: 9 phases, links with different sequences.
-  const SignalPlan p{{{7, "rrG"},
-                      {3, "rry"},
-                      {2, "rrr"},
-                      {27, "GGr"},
-                      {3, "yyr"},
-                      {2, "rrr"},
-                      {9, "rrr"},
-                      {3, "rrr"},
-                      {2, "rrr"}}};
+  // Links with different sequences.
+  const SignalPlan p = protected_left_plan();
   for (std::size_t phase = 0; phase < p.phases.size(); ++phase) {
     for (double remaining : {0.5, p.phases[phase].duration_s}) {
       for (std::size_t link = 0; link < 3; ++link) {
@@ -213,17 +219,8 @@ TEST(Nominal, LimitsRejectNonFiniteAndReversing) {
 }
 
 TEST(Spat, CycleContextFromAnyPointOfTheCycle) {
-  // Link 0 of the protected-left program: 27 s green, 3 s yellow, 30 s red; links 0-1 start
-  // green together, link 2 (the protected left) earlier: two stages.
-  const SignalPlan p{{{7, "rrG"},
-                      {3, "rry"},
-                      {2, "rrr"},
-                      {27, "GGr"},
-                      {3, "yyr"},
-                      {2, "rrr"},
-                      {9, "rrr"},
-                      {3, "rrr"},
-                      {2, "rrr"}}};
+  // Links 0-1 start green together, link 2 (the protected left) earlier: two stages.
+  const SignalPlan p = protected_left_plan();
   for (std::size_t phase = 0; phase < p.phases.size(); ++phase) {
     for (double remaining : {0.5, p.phases[phase].duration_s}) {
       const double now = 100.0;
