@@ -58,7 +58,8 @@ start_policy policy
 policy_pid=$last_pid
 "$sim" --config "$src/configs/services/simulator.yaml" --evaluation "$short" --catalog "$catalog" \
   --scenario a0001-p20 --domain "$domain" --out "$work/failover.csv" --method-label nominal \
-  --realtime 40 >"$work/sim.log" 2>&1 &   # paced: 325 simulated seconds in about 8 s
+  --realtime 20 >"$work/sim.log" 2>&1 &   # paced: 325 simulated seconds in about 16 s, room
+                                          # for a restart to be discovered on a loaded host
 sim_pid=$!
 sleep 2
 kill -9 "$policy_pid"
@@ -71,7 +72,7 @@ applied=$(column "$work/failover.csv" commands_applied)
 [ "$missed" -gt 0 ] || fail "no command was missed while the policy was dead"
 [ "$applied" -gt 0 ] || fail "no command was applied"
 grep -q "falling back to idm" "$work/sim.log" || fail "the fallback was not reported"
-resumed_ms=$(grep "commands resumed" "$work/sim.log" | tail -1 | sed 's/.*wall_ms \([0-9]*\).*/\1/')
+resumed_ms=$(grep "commands resumed" "$work/sim.log" | tail -1 | sed 's/.*wall_ms \([0-9]*\).*/\1/' || true)
 [ -n "$resumed_ms" ] || fail "commands never resumed after the restart"
 echo "missed $missed, applied $applied; commands resumed $((resumed_ms - restart_ms)) ms after the restart"
 [ $((resumed_ms - restart_ms)) -lt 5000 ] || fail "the restarted policy took over too late"
