@@ -50,20 +50,14 @@ DdsDeployment::DdsDeployment(DdsDeploymentOptions options) : options_(std::move(
   services_.push_back(spawn({executable("eco-spat").string(), "--config",
                              (services / "spat.yaml").string(), "--domain", domain},
                             scratch_ / "spat.log"));
-  std::vector<std::string> policy = {executable("eco-policy").string(),
-                                     "--config",
-                                     (services / "policy.yaml").string(),
-                                     "--evaluation",
-                                     options_.eval_config.string(),
-                                     "--method",
-                                     options_.method,
-                                     "--domain",
-                                     domain,
+  std::vector<std::string> policy = {executable("eco-policy").string(), "--config",
+                                     (services / "policy.yaml").string(), "--evaluation",
+                                     options_.eval_config.string(), "--method", options_.method,
+                                     "--domain", domain,
                                      // An evaluation waits for every tick's SPaT however loaded
                                      // the host: a policy acting on the previous tick's SPaT
                                      // would not give the in-process result.
-                                     "--spat-wait-ms",
-                                     "600000"};
+                                     "--spat-wait-ms", "600000"};
   if (!options_.policy_file.empty()) {
     policy.insert(policy.end(), {"--policy", std::filesystem::absolute(options_.policy_file)});
   }
