@@ -160,7 +160,6 @@ void RolloutCollector::after_step() {
     float& last = open_.at(ids[i]).rewards.back();
     last = pending_[i].driver_model ? last + static_cast<float>(rewards[i])
                                     : static_cast<float>(rewards[i]);
-    reward_sum_ += rewards[i];
   }
   pending_.clear();
 }

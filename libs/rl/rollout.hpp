@@ -51,7 +51,6 @@ class RolloutCollector final : public sumo::AvController {
   learn::RolloutBatch finish();
 
   long decisions() const { return decisions_; }
-  double reward_sum() const { return reward_sum_; }
 
  private:
   struct Open {
@@ -88,7 +87,6 @@ class RolloutCollector final : public sumo::AvController {
   std::map<std::string, std::size_t> emission_group_of_;  // vehicle → batch group, by its type
   learn::RolloutBatch batch_;
   long decisions_ = 0;
-  double reward_sum_ = 0.0;
 };
 
 }  // namespace eco::rl

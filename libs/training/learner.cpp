@@ -36,12 +36,11 @@ Learner::Learner(const TrainingConfig& config)
       normalizer_(rl::kObservationSize, {config.ppo.observation_clip, 1e-8}) {}
 
 learn::PolicyBundle Learner::policy(bool with_critic) const {
-  return {std::string(rl::to_string(config_.kind)),
-          static_cast<long>(version()),
-          ppo_.actor(),
-          with_critic ? std::optional<learn::Mlp>(ppo_.critic()) : std::nullopt,
-          normalizer_,
-          config_.text};
+  learn::PolicyBundle b = ppo_.snapshot(std::string(rl::to_string(config_.kind)), normalizer_);
+  if (!with_critic) b.critic.reset();
+  // The run's own file, then the PPO section as used (it may come from a ppo_file).
+  b.training_config = config_.text + "\n" + learn::to_yaml(config_.ppo);
+  return b;
 }
 
 IterationReport Learner::update(const std::vector<TaskResult>& results, double rollout_wall_s) {

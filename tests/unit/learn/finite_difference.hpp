@@ -6,7 +6,10 @@
 // is robust to the few components that are tiny.
 #include <Eigen/Core>
 #include <algorithm>
+#include <cstdint>
 #include <functional>
+
+#include "learn/normal.hpp"
 
 namespace eco::learn::testing {
 
@@ -30,6 +33,14 @@ inline Eigen::VectorXd numeric_gradient(const std::function<double(const Eigen::
 inline double relative_error(const Eigen::VectorXf& analytic, const Eigen::VectorXd& numeric) {
   const Eigen::VectorXd a = analytic.cast<double>();
   return (a - numeric).norm() / std::max(1e-12, std::max(a.norm(), numeric.norm()));
+}
+
+// A rows x cols matrix of seeded standard normal draws times `scale`: test inputs.
+inline Eigen::MatrixXf normal_matrix(int rows, int cols, std::uint64_t seed, float scale = 1.0f) {
+  NormalSampler normal(seed);
+  Eigen::MatrixXf x(rows, cols);
+  for (float& v : x.reshaped()) v = scale * static_cast<float>(normal.next());
+  return x;
 }
 
 }  // namespace eco::learn::testing

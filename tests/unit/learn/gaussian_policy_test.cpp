@@ -10,15 +10,9 @@
 namespace eco::learn {
 namespace {
 
+using testing::normal_matrix;
 using testing::numeric_gradient;
 using testing::relative_error;
-
-Eigen::MatrixXf normal_matrix(int rows, int cols, std::uint64_t seed, float scale = 1.0f) {
-  NormalSampler normal(seed);
-  Eigen::MatrixXf x(rows, cols);
-  for (float& v : x.reshaped()) v = scale * static_cast<float>(normal.next());
-  return x;
-}
 
 GaussianPolicy small_policy(float log_std) {
   GaussianPolicy p({3, 6, 2}, {}, 5, log_std);
