@@ -1,16 +1,18 @@
 # MTL: multi-task RL from scratch, a = limit(f_θ), trained on the training
-# split at 20 % AV penetration with the paper's configuration (400 iterations, 12 episodes each).
+# split at 20 % AV penetration: the paper's 400 iterations, with 6 episodes of 200 s each so that
+# an iteration's batch (~20,000 AV decisions while the policy still drives badly) fits this 2-core
+# machine.
 #   eco-trainer --config configs/training/mtl-p20.yaml --catalog out/scenarios/paper/catalog.csv
 run_id: mtl-p20
 method: mtl
 seed: 20240611
 penetration: 0.2
 iterations: 400
-episodes_per_iteration: 12
+episodes_per_iteration: 6
 checkpoint_every: 10
 evaluation: ../eval/default.yaml   # episode step, warm-up, emissions and the nominal controller
 episode:
-  horizon_s: 300                   # training episodes are shorter than evaluations (1000 s)
+  horizon_s: 200                   # training episodes are shorter than evaluations (1000 s)
 reward:                            # r = speed · v + co2_g · e, e in g/s (the paper's w1 = -7.57)
   speed: 1.0
   co2_g: -7.57

@@ -1,0 +1,27 @@
+# MTL: multi-task RL from scratch, a = limit(f_θ), trained on the training
+# split at 100 % AV penetration: the paper's 400 iterations, with 3 episodes of 200 s each so that
+# an iteration's batch (~55,000 AV decisions at 100 %) fits this 2-core machine.
+#   eco-trainer --config configs/training/mtl-p100.yaml --catalog out/scenarios/paper/catalog.csv
+run_id: mtl-p100
+method: mtl
+seed: 20240611
+penetration: 1.0
+iterations: 400
+episodes_per_iteration: 3
+checkpoint_every: 10
+evaluation: ../eval/default.yaml   # episode step, warm-up, emissions and the nominal controller
+episode:
+  horizon_s: 200                   # training episodes are shorter than evaluations (1000 s)
+reward:                            # r = speed · v + co2_g · e, e in g/s (the paper's w1 = -7.57)
+  speed: 1.0
+  co2_g: -7.57
+  scale: 0.01                      # the learner sees r × scale
+  credit: lane                     # each AV gets its lane's mean r (README: Training), ego: its own
+ppo_file: ppo-paper.yaml
+workers:
+  local: 2                         # rollout worker processes started by the trainer
+  timeout_s: 20                    # silent this long: presumed dead, its task reassigned
+  chunk_floats: 16000
+dds:
+  profiles: ../dds/loopback.xml    # ../dds/udp.xml for workers on other hosts
+  domain: 0
