@@ -40,9 +40,8 @@ void RunningMoments::add(const Eigen::Ref<const Eigen::MatrixXf>& batch) {
 
 std::vector<double> RunningMoments::to_flat() const {
   std::vector<double> flat = {count_};
-  const Eigen::VectorXd var = variance();
   flat.insert(flat.end(), mean_.begin(), mean_.end());
-  flat.insert(flat.end(), var.begin(), var.end());
+  flat.insert(flat.end(), m2_.begin(), m2_.end());
   return flat;
 }
 
@@ -51,8 +50,15 @@ RunningMoments RunningMoments::from_flat(std::span<const double> flat) {
     throw std::invalid_argument("running moments: a flat state has 1 + 2 x size values");
   }
   const auto n = static_cast<Eigen::Index>(flat.size() / 2);
-  return RunningMoments(flat[0], Eigen::Map<const Eigen::VectorXd>(flat.data() + 1, n),
-                        Eigen::Map<const Eigen::VectorXd>(flat.data() + 1 + n, n));
+  RunningMoments m(n);
+  m.count_ = flat[0];
+  m.mean_ = Eigen::Map<const Eigen::VectorXd>(flat.data() + 1, n);
+  m.m2_ = Eigen::Map<const Eigen::VectorXd>(flat.data() + 1 + n, n);
+  if (!(m.count_ >= 0) || !m.mean_.allFinite() || !m.m2_.allFinite() || (m.m2_.array() < 0).any()) {
+    throw std::invalid_argument(
+        "running moments: a flat state needs a count >= 0, finite means and sums of squares >= 0");
+  }
+  return m;
 }
 
 void RunningMoments::add_sample(const Eigen::Ref<const Eigen::VectorXd>& x) {

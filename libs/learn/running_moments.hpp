@@ -23,8 +23,10 @@ class RunningMoments {
   // Adds the samples in the columns of `batch` (size x N).
   void add(const Eigen::Ref<const Eigen::MatrixXf>& batch);
   void add(const RunningMoments& other);
-  // The state as [count, mean..., variance...], e.g. to send a worker's moments to the trainer,
-  // and back; from_flat throws std::invalid_argument on a bad length or value.
+  // The exact state as [count, mean..., m2...] (m2: the sums of squared deviations), for a
+  // checkpoint: restoring from (count, mean, variance) recomputes m2 = variance · count, which
+  // can differ from the original in the last bit and so make a resumed run drift from an
+  // uninterrupted one. from_flat throws std::invalid_argument on a bad length or value.
   std::vector<double> to_flat() const;
   static RunningMoments from_flat(std::span<const double> flat);
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include "common/files.hpp"
@@ -12,6 +13,9 @@ namespace {
 
 constexpr const char* kPolicyFile = "policy.eco";
 constexpr const char* kOptimizerFile = "optimizer.bin";
+// The normaliser's exact moments (the policy file holds variances, which do not restore the
+// sums of squares bit for bit): doubles, native byte order, as RunningMoments::to_flat.
+constexpr const char* kNormalizerFile = "normalizer.bin";
 
 // Normalises a batch's raw observations in place with the normaliser its actions were sampled
 // under, so the log-probabilities in the batch stay those of the same inputs.
@@ -90,6 +94,10 @@ void Learner::save_checkpoint(const std::filesystem::path& dir) const {
   std::filesystem::create_directories(staging);
   learn::save_policy_file(staging / kPolicyFile, policy(true));
   write_file_atomically(staging / kOptimizerFile, ppo_.optimizer_state());
+  const std::vector<double> moments = normalizer_.moments().to_flat();
+  write_file_atomically(
+      staging / kNormalizerFile,
+      std::string(reinterpret_cast<const char*>(moments.data()), moments.size() * sizeof(double)));
   std::filesystem::remove_all(dir);
   std::filesystem::rename(staging, dir);
 }
@@ -104,7 +112,20 @@ void Learner::load_checkpoint(const std::filesystem::path& dir) {
   if (!saved.critic) throw std::runtime_error(dir.string() + ": checkpoint without a critic");
   ppo_.restore(saved.actor, *saved.critic, read_text_file(dir / kOptimizerFile),
                saved.policy_version);
-  normalizer_ = saved.normalizer;
+  const std::string bytes = read_text_file(dir / kNormalizerFile);
+  std::vector<double> moments(bytes.size() / sizeof(double));
+  if (bytes.size() != (1 + 2 * rl::kObservationSize) * sizeof(double)) {
+    throw std::runtime_error((dir / kNormalizerFile).string() + ": " +
+                             std::to_string(bytes.size()) + " bytes, expected " +
+                             std::to_string((1 + 2 * rl::kObservationSize) * sizeof(double)));
+  }
+  std::memcpy(moments.data(), bytes.data(), bytes.size());
+  try {
+    normalizer_ = learn::ObservationNormalizer(learn::RunningMoments::from_flat(moments),
+                                               saved.normalizer.settings());
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error((dir / kNormalizerFile).string() + ": " + e.what());
+  }
 }
 
 }  // namespace eco::training

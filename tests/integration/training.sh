@@ -74,11 +74,13 @@ cmp "$work/a/policy.eco" "$work/b/policy.eco" || fail "resumed policy differs fr
 echo "== 3. a rollout worker killed -9 mid-run"
 run --out "$work/c" > "$work/c.log" 2>&1 &
 pid=$!
+# The first local worker, killed as soon as it exists: the tiny run lasts a second or two, so
+# waiting for it to join as well could find it already gone on a loaded machine.
 victim=""
 for _ in $(seq 1 600); do
   victim="$(pgrep -f "worker-id tiny-local-0" || true)"
-  [ -n "$victim" ] && grep -q 'joined' "$work/c.log" 2>/dev/null && break
-  sleep 0.05
+  [ -n "$victim" ] && break
+  sleep 0.02
 done
 [ -n "$victim" ] || fail "no local worker to kill"
 kill -9 $victim
@@ -91,7 +93,7 @@ cmp "$work/a/policy.eco" "$work/c/policy.eco" || fail "a worker's death changed 
 echo "== 4. bad input"
 printf 'run_id: x\nmethod: ppo\n' > "$work/bad.yaml"
 if (run_with --config "$work/bad.yaml" --out "$work/d") > "$work/d.log" 2>&1; then fail "bad config accepted"; fi
-grep -q 'method' "$work/d.log" || { cat "$work/d.log"; fail "the error does not name the key"; }
+grep -q "key 'method'" "$work/d.log" || { cat "$work/d.log"; fail "the error does not name the key"; }
 sed 's/^penetration: 0.2/penetration: 1.0/' "$work/tiny.yaml" > "$work/p100.yaml"
 if (run_with --config "$work/p100.yaml" --out "$work/e") > "$work/e.log" 2>&1; then fail "empty training split accepted"; fi
 grep -q 'no training scenario at penetration 1' "$work/e.log" || { cat "$work/e.log"; fail "unclear error"; }

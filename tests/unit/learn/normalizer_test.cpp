@@ -63,8 +63,12 @@ TEST(RunningMoments, SavedStateRestoresAndBadStateIsRefused) {
   const RunningMoments sent = RunningMoments::from_flat(m.to_flat());
   EXPECT_EQ(sent.count(), m.count());
   EXPECT_EQ(sent.mean(), m.mean());
-  EXPECT_TRUE(sent.variance().isApprox(m.variance(), 1e-15));
+  EXPECT_EQ(sent.variance(), m.variance());  // exactly: a resumed run must not drift
   EXPECT_EQ(m.to_flat().size(), 5u);
+  RunningMoments resumed = RunningMoments::from_flat(m.to_flat());
+  resumed.add(samples(2, 20, 4));
+  EXPECT_EQ(resumed.mean(), reference.mean());
+  EXPECT_EQ(resumed.variance(), reference.variance());
   EXPECT_THROW(RunningMoments::from_flat(std::vector<double>{1, 2}), std::invalid_argument);
   EXPECT_THROW(RunningMoments::from_flat(std::vector<double>{1, NAN, 1}), std::invalid_argument);
   EXPECT_THROW(RunningMoments(-1, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)),
