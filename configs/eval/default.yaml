@@ -15,6 +15,9 @@ nominal:             # the GLOSA-style nominal controller (Algorithm 1 of the pa
     tau_s: 1.0
     min_gap_m: 2.5
     delta: 4
+safety:              # counted per episode for every vehicle (eco-eval's safety columns)
+  emergency_decel_m_s2: 4.5  # braking harder than this is emergency braking (SUMO's passenger
+                             # car decel and the humans' IDM comfortable bound)
 # Robustness runs (Figure 4 of the paper), off here; eco-eval --set turns them on, e.g.
 # --set control_noise.sigma2=0.5 or --set spat_impairments.delay_ticks=4.
 # control_noise:       # added to every acceleration an AV's controller commands (in process)

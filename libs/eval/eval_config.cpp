@@ -26,6 +26,10 @@ EvalConfig load_eval_config(const std::filesystem::path& file,
   c.nominal = control::read_nominal_params(root.section_or_empty("nominal"), c.timing.step_s);
   c.control_noise = control::read_control_noise(root.section_or_empty("control_noise"));
   c.spat_impairments = spat::read_impairments(root.section_or_empty("spat_impairments"));
+  const config::Section safety = root.section_or_empty("safety");
+  c.emergency_decel_m_s2 =
+      safety.number_or("emergency_decel_m_s2", {0.1, 20.0}, c.emergency_decel_m_s2);
+  safety.reject_unknown_keys();
   root.reject_unknown_keys();
   return c;
 }

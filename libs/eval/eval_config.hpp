@@ -18,6 +18,7 @@ struct EvalConfig {
   control::NominalParams nominal;
   control::ControlNoiseParams control_noise;  // `control_noise:`; absent: none
   spat::Impairments spat_impairments;         // `spat_impairments:`; absent: none
+  double emergency_decel_m_s2 = 4.5;          // `safety:`: braking beyond it is counted
   std::filesystem::path source;
 };
 

@@ -128,6 +128,7 @@ std::vector<double> RolloutCollector::step_rewards(const std::vector<std::string
 }
 
 void RolloutCollector::after_step() {
+  fleet_.settle();
   std::vector<std::string> ids;
   std::vector<double> speeds;
   for (const auto& p : pending_) {

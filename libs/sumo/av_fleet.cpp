@@ -3,6 +3,7 @@
 #include <libsumo/libsumo.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace eco::sumo {
 
@@ -77,7 +78,26 @@ std::vector<std::string> AvFleet::controllable() {
 
 void AvFleet::apply(const std::string& id, double speed_m_s, std::optional<double> accel) {
   if (accel && noise_) accel = noise_->perturb(id, *accel);
-  libsumo::Vehicle::setSpeed(id, accel ? std::max(0.0, speed_m_s + *accel * step_s_) : -1.0);
+  if (!accel) {
+    libsumo::Vehicle::setSpeed(id, -1.0);
+    return;
+  }
+  const double speed = std::max(0.0, speed_m_s + *accel * step_s_);
+  libsumo::Vehicle::setSpeed(id, speed);
+  commanded_.emplace_back(id, speed);
+}
+
+void AvFleet::settle() {
+  // Below this a difference is SUMO's rounding, not an intervention.
+  constexpr double kTolerance_m_s = 0.01;
+  for (const auto& [id, speed] : commanded_) {
+    try {
+      if (std::abs(libsumo::Vehicle::getSpeed(id) - speed) > kTolerance_m_s) ++limited_;
+    } catch (const libsumo::TraCIException&) {
+      // Left the network within the step.
+    }
+  }
+  commanded_.clear();
 }
 
 }  // namespace eco::sumo

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "scenario/generator.hpp"
+#include "sumo/safety_monitor.hpp"
 
 namespace eco::sumo {
 namespace {
@@ -71,15 +72,20 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
   std::unordered_map<std::string, std::size_t> slot;  // id → index in `active`
   emissions::FleetEmissions::Batch batch = emissions_.make_batch();
   EpisodeResult result;
+  SafetyMonitor safety(spec.emergency_decel_m_s2);
+  safety.load();
 
   // After step() SUMO's clock has advanced by dt while the states it reports, including the
   // vehicles inserted in that step at their insertion position, belong to the step's start time
   // (what SUMO's own outputs label them with). All bookkeeping uses that state time.
   for (long k = 0; (static_cast<double>(k) + 0.5) * dt < end; ++k) {
     const double upcoming = static_cast<double>(k) * dt;
-    const bool controlled = controller != nullptr && upcoming + 0.5 * dt >= timing.warmup_s;
+    const bool measured = upcoming + 0.5 * dt >= timing.warmup_s;
+    const bool controlled = controller != nullptr && measured;
     if (controlled) controller->before_step(upcoming);
+    if (measured) safety.before_step();
     Simulation::step();
+    if (measured) safety.after_step();
     if (controlled) controller->after_step();
     const double now = Simulation::getTime() - dt;
     ++result.steps;
@@ -130,6 +136,9 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
     if (spec.on_step && !spec.on_step()) break;
   }
   result.metrics = recorder.summary();
+  result.emergency_brakes = safety.counts().emergency_brakes;
+  result.red_light_violations = safety.counts().red_light_violations;
+  if (controller != nullptr) result.limited_commands = controller->limited_commands();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

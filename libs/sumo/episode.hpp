@@ -29,6 +29,8 @@ struct EpisodeSpec {
   EpisodeTiming timing;
   // Called after every step; returning false ends the episode early (a service being stopped).
   std::function<bool()> on_step;
+  // Braking harder than this (m/s², positive) counts as emergency braking.
+  double emergency_decel_m_s2 = 4.5;
 };
 
 // Acts on the AVs before each measured step; the IDM baseline has none and leaves them to SUMO.
@@ -38,13 +40,18 @@ class AvController {
   virtual void before_step(double time_s) = 0;
   // After a measured step, with SUMO's state at the step's end (a learner's rewards).
   virtual void after_step() {}
+  // Commands the safety layer limited so far (see AvFleet).
+  virtual long limited_commands() const { return 0; }
 };
 
 struct EpisodeResult {
   metrics::ScenarioMetrics metrics;
   long steps = 0;
-  long vehicle_updates = 0;  // vehicles in the network summed over steps, all legs
-  long collisions = 0;       // vehicles involved in collisions, as SUMO counts them
+  long vehicle_updates = 0;       // vehicles in the network summed over steps, all legs
+  long collisions = 0;            // vehicles involved in collisions, as SUMO counts them
+  long emergency_brakes = 0;      // all vehicles, see SafetyMonitor
+  long red_light_violations = 0;  // all vehicles, see SafetyMonitor
+  long limited_commands = 0;      // AV commands the safety layer limited
   // FNV-1a over every approach vehicle's id and exact speed at every step: equal digests mean
   // the same trajectories, bit for bit.
   std::uint64_t trajectory_digest = 0xcbf29ce484222325ULL;

@@ -26,7 +26,9 @@ class PolicyController final : public AvController {
                    std::optional<control::ControlNoise> noise = {},
                    std::optional<spat::ImpairedReceiver> spat_link = {});
   void before_step(double time_s) override;
+  void after_step() override { fleet_.settle(); }
   long commands() const { return commands_; }
+  long limited_commands() const override { return fleet_.limited_commands(); }
 
  private:
   control::Policy& policy_;

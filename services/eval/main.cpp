@@ -75,6 +75,9 @@ eco::eval::EvalRow row_from_fields(const eco::scenario::ScenarioEntry& entry, co
   m.throughput_veh_h = std::stod(table.cell(0, "throughput_veh_h"));
   m.vehicles_counted = std::stol(table.cell(0, "vehicles_counted"));
   row.episode.collisions = std::stol(table.cell(0, "collisions"));
+  row.episode.emergency_brakes = std::stol(table.cell(0, "emergency_brakes"));
+  row.episode.red_light_violations = std::stol(table.cell(0, "red_light_violations"));
+  row.episode.limited_commands = std::stol(table.cell(0, "limited_commands"));
   row.episode.steps = std::stol(table.cell(0, "steps"));
   row.episode.vehicle_updates = std::stol(table.cell(0, "vehicle_updates"));
   row.episode.trajectory_digest = std::stoull(table.cell(0, "trajectory_digest"), nullptr, 16);

@@ -97,6 +97,7 @@ int run(const Request& r) {
   eco::sumo::EpisodeRunner runner(simulation, emissions);
   eco::sumo::EpisodeSpec spec{entry.net_file, entry.route_file, entry.approach_edge,
                               r.seed,         timing,           {}};
+  spec.emergency_decel_m_s2 = config.evaluation.emergency_decel_m_s2;
   const auto announce = [&](eco_msgs::sim::EpisodeEventKind kind, const std::string& detail) {
     eco_msgs::sim::EpisodeEvent e;
     e.episode_id(episode_id);

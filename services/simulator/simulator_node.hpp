@@ -53,6 +53,8 @@ class DdsLockstep final : public sumo::AvController {
  public:
   DdsLockstep(const SimulatorConfig& config, dds::Participant& participant, std::string episode_id);
   void before_step(double time_s) override;
+  void after_step() override { fleet_.settle(); }
+  long limited_commands() const override { return fleet_.limited_commands(); }
   const LockstepCounts& counts() const { return counts_; }
   void wait_for_policy();
 

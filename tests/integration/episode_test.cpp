@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "common/process.hpp"
 #include "emissions/fleet_emissions.hpp"
@@ -14,6 +15,7 @@
 #include "scenario/catalog.hpp"
 #include "scenario/generator.hpp"
 #include "scenario/suite.hpp"
+#include "sumo/policy_controller.hpp"
 #include "sumo/simulation.hpp"
 
 namespace eco {
@@ -120,6 +122,117 @@ TEST(Episode, OneVehicleTripWorkedOutByHand) {
   EXPECT_EQ(result.steps, 250);
   EXPECT_EQ(result.collisions, 0);
   fs::remove_all(dir);
+}
+
+// A 300 m road into a signalised node and 100 m beyond, its light held red; one vehicle of type
+// `type` departing at 30 s at 10 m/s. The safety counters must see exactly what is forced here.
+struct RedLightRoad {
+  fs::path dir;
+  sumo::EpisodeSpec spec;
+};
+
+RedLightRoad red_light_road(const std::string& name, const std::string& type_attributes) {
+  RedLightRoad road{temp_dir(name), {}};
+  const auto& dir = road.dir;
+  std::ofstream(dir / "road.nod.xml")
+      << "<nodes><node id=\"a\" x=\"0\" y=\"0\"/><node id=\"b\" x=\"300\" y=\"0\" "
+         "type=\"traffic_light\"/><node id=\"c\" x=\"400\" y=\"0\"/></nodes>\n";
+  std::ofstream(dir / "road.edg.xml")
+      << "<edges><edge id=\"in\" from=\"a\" to=\"b\" numLanes=\"1\" speed=\"10\"/>"
+         "<edge id=\"out\" from=\"b\" to=\"c\" numLanes=\"1\" speed=\"10\"/></edges>\n";
+  const auto built = run_process({"netconvert", "-n", "road.nod.xml", "-e", "road.edg.xml", "-o",
+                                  "road.net.xml", "--xml-validation", "never"},
+                                 dir);
+  EXPECT_EQ(built.exit_code, 0) << built.output;
+  std::ofstream(dir / "road.rou.xml")
+      << "<routes><vType id=\"t\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\" "
+      << type_attributes
+      << "/><vehicle id=\"v\" type=\"t\" depart=\"30\" departSpeed=\"10\" departPos=\"base\">"
+         "<route edges=\"in out\"/></vehicle></routes>\n";
+  road.spec.net_file = dir / "road.net.xml";
+  road.spec.route_file = dir / "road.rou.xml";
+  road.spec.approach_edge = "in";
+  road.spec.timing = {0.5, 25.0, 100.0};
+  return road;
+}
+
+// Acts on vehicle v through libsumo directly, as a misbehaving controller could.
+class ForcedDriving final : public sumo::AvController {
+ public:
+  explicit ForcedDriving(std::function<void(double)> act) : act_(std::move(act)) {}
+  void before_step(double time_s) override {
+    for (const auto& tls : libsumo::TrafficLight::getIDList()) {
+      libsumo::TrafficLight::setRedYellowGreenState(tls, "r");
+    }
+    if (libsumo::Vehicle::getIDCount() > 0) act_(time_s);
+  }
+
+ private:
+  std::function<void(double)> act_;
+};
+
+emissions::FleetEmissions fleet_emissions() {
+  const auto fleet = emissions::load_fleet_config(kSource / "configs/emissions/fleet.yaml");
+  auto model = emissions::NeuralMoves::load(emissions::model_file(fleet.resolved_model_dir()),
+                                            fleet.classes());
+  return emissions::FleetEmissions(fleet, std::move(model));
+}
+
+TEST(Safety, ADriverThatStopsAtTheRedLightViolatesNothing) {
+  auto road = red_light_road("safe", "");
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  ForcedDriving nothing([](double) {});
+  const auto result = runner.run(road.spec, &nothing);
+  EXPECT_EQ(result.red_light_violations, 0);
+  EXPECT_EQ(result.emergency_brakes, 0);
+  EXPECT_EQ(result.collisions, 0);
+  fs::remove_all(road.dir);
+}
+
+TEST(Safety, RunningTheRedLightAndSlammingTheBrakesAreCounted) {
+  auto road = red_light_road("unsafe", "");
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  // Every check off: v keeps 10 m/s through the red light, then stops dead from 10 m/s in one
+  // step (20 m/s²) on the far side; once stopped it stays, so one braking manoeuvre.
+  ForcedDriving reckless([](double) {
+    if (libsumo::Vehicle::getIDList().empty()) return;
+    libsumo::Vehicle::setSpeedMode("v", 0);
+    const bool past = libsumo::Vehicle::getRoadID("v") == "out";
+    libsumo::Vehicle::setSpeed("v", past && libsumo::Vehicle::getLanePosition("v") > 20 ? 0 : 10);
+  });
+  const auto result = runner.run(road.spec, &reckless);
+  EXPECT_EQ(result.red_light_violations, 1);
+  EXPECT_EQ(result.emergency_brakes, 1);
+  fs::remove_all(road.dir);
+}
+
+// Always asks for 2.6 m/s², which the AV type (accel 1) cannot deliver: SUMO's checks hold every
+// such command back, and each is counted as limited.
+class FlatOut final : public control::Policy {
+ public:
+  std::string name() const override { return "flat-out"; }
+  std::optional<control::Decision> decide(const control::Perception&) override {
+    return control::Decision{2.6, 2.6, 0.0};
+  }
+};
+
+TEST(Safety, CommandsSumoHoldsBackAreCountedAsLimited) {
+  auto road = red_light_road("limited", "accel=\"1\" maxSpeed=\"30\"");
+  std::ofstream(road.dir / "road.rou.xml")
+      << "<routes><vType id=\"av\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\" accel=\"1\"/>"
+         "<vehicle id=\"v\" type=\"av\" depart=\"30\" departSpeed=\"0\" departPos=\"base\">"
+         "<route edges=\"in out\"/></vehicle></routes>\n";
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  FlatOut policy;
+  sumo::PolicyController controller(policy, "av", 0.5);
+  const auto result = runner.run(road.spec, &controller);
+  EXPECT_GT(controller.commands(), 10);
+  EXPECT_GT(result.limited_commands, 10);
+  EXPECT_LE(result.limited_commands, controller.commands());
+  fs::remove_all(road.dir);
 }
 
 }  // namespace

@@ -1,0 +1,51 @@
+#pragma once
+// Safety events of a running simulation, counted from SUMO's state around every step, for every
+// vehicle in the network (humans included: an AV that forces its follower into hard braking is
+// as unsafe as one that brakes hard itself).
+//   emergency brakes: a vehicle starts decelerating harder than the configured limit (one event
+//     per braking manoeuvre, however many steps it lasts);
+//   red-light violations: a vehicle leaves a signalised link's incoming lane for that link (its
+//     internal junction lane, or its outgoing lane where the junction is crossed within a step)
+//     while the link was red both before and after the step (so a vehicle crossing on the
+//     yellow-to-red switch is not counted, and one still clearing the junction is not either).
+// Collisions are SUMO's own count (Simulation::getCollidingVehiclesNumber) and stay with the
+// episode runner.
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+namespace eco::sumo {
+
+struct SafetyCounts {
+  long emergency_brakes = 0;
+  long red_light_violations = 0;
+};
+
+class SafetyMonitor {
+ public:
+  // `emergency_decel_m_s2`: deceleration (positive) beyond which braking counts as emergency.
+  explicit SafetyMonitor(double emergency_decel_m_s2);
+  // Reads the signalised links of the loaded network; call once after loading it.
+  void load();
+  void before_step();
+  void after_step();
+  const SafetyCounts& counts() const { return counts_; }
+
+ private:
+  struct Link {
+    std::string tls;
+    std::size_t index;  // into the program's state string
+    std::string from_lane, via_lane, to_lane;
+    std::vector<std::string> approaching;  // vehicles on from_lane before the step
+    bool red_before = false;
+  };
+  bool is_red(const std::string& tls, std::size_t index) const;
+
+  double emergency_decel_m_s2_;
+  std::vector<Link> links_;
+  std::vector<std::pair<std::string, std::string>> states_;  // tls id → state, this step
+  std::unordered_set<std::string> braking_;  // vehicles beyond the limit at the previous step
+  SafetyCounts counts_;
+};
+
+}  // namespace eco::sumo
