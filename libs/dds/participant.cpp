@@ -2,6 +2,9 @@
 
 #include <mutex>
 
+#include "dds/enclave_check.hpp"
+#include "dds/security.hpp"
+
 namespace eco::dds {
 
 using eprosima::fastdds::dds::DomainParticipantFactory;
@@ -34,8 +37,27 @@ Participant::Participant(const ParticipantOptions& options) {
     throw DdsError(options.profiles.string() + " has no participant profile 'eco_participant'");
   }
   qos.name(options.name);
+  // Secure mode is one setting for the whole deployment: the keystore in the environment, each
+  // participant's enclave chosen by its name.
+  const auto keystore = keystore_from_environment();
+  std::string enclave;
+  if (keystore) {
+    enclave = enclave_of(options.name);
+    const EnclaveFiles files = enclave_files(*keystore, enclave);
+    check_enclave(files);
+    for (auto& [name, value] : security_properties(files)) {
+      qos.properties().properties().emplace_back(name, value);
+    }
+  }
   participant_ = factory->create_participant(options.domain, qos);
-  if (participant_ == nullptr) throw DdsError("cannot create a DDS participant");
+  if (participant_ == nullptr) {
+    if (keystore) {
+      throw DdsError("cannot create a secure DDS participant for enclave '" + enclave +
+                     "' of keystore " + keystore->string() +
+                     " (Fast DDS refused its security files; its log above says why)");
+    }
+    throw DdsError("cannot create a DDS participant");
+  }
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
   if (publisher_ == nullptr || subscriber_ == nullptr) {

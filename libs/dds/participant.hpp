@@ -14,16 +14,12 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace eco::dds {
+#include "dds/error.hpp"
 
-class DdsError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace eco::dds {
 
 struct ParticipantOptions {
   std::filesystem::path profiles;  // configs/dds/loopback.xml or udp.xml
