@@ -33,7 +33,10 @@
     </participant>
     <!-- eco/v2x/spat: keep-last like a broadcast (newest wins), but reliable: a lost SPaT makes
          a policy act on stale timing, and evaluations through the deployment must be exact.
-         Over a lossy radio link this would be BEST_EFFORT. -->
+         Over a lossy radio link this would be BEST_EFFORT. Transient-local: a policy matched
+         with the SPaT service only after the first tick's frame went out (discovery racing the
+         simulator's start; a DDS Security handshake on a loaded host takes long enough) still
+         gets the frames it waits for. -->
     <data_writer profile_name="eco/v2x/spat">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
@@ -47,12 +50,15 @@
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_writer>
     <!-- eco/v2x/spat: keep-last like a broadcast (newest wins), but reliable: a lost SPaT makes
          a policy act on stale timing, and evaluations through the deployment must be exact.
-         Over a lossy radio link this would be BEST_EFFORT. -->
+         Over a lossy radio link this would be BEST_EFFORT. Transient-local: a policy matched
+         with the SPaT service only after the first tick's frame went out (discovery racing the
+         simulator's start; a DDS Security handshake on a loaded host takes long enough) still
+         gets the frames it waits for. -->
     <data_reader profile_name="eco/v2x/spat">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
@@ -66,7 +72,7 @@
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
-        <durability><kind>VOLATILE</kind></durability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_reader>
     <!-- eco/v2x/map: late joiners get the map -->

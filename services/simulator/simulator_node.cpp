@@ -70,6 +70,14 @@ void DdsLockstep::wait_for_policy() {
   while (!ready() && std::chrono::steady_clock::now() < until) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  if (!ready()) {
+    // Discovery (with DDS Security, authentication too) is slower than wait_for_policy_s: the
+    // first ticks' samples may miss the unmatched endpoints.
+    std::cerr << "eco-simulator: starting after " << config_.wait_for_policy_s
+              << " s without every policy endpoint matched (commands " << commands_.matched()
+              << ", clock " << clock_.matched() << ", perception " << perception_.matched()
+              << " of " << expected << "; SPaT service " << signals_.matched() << ")\n";
+  }
 }
 
 // MAP: every signal-controlled lane with its length, speed limit and signal groups, once per
