@@ -35,6 +35,10 @@ x-service: &service
   network_mode: host
   ipc: host
   stop_grace_period: 10s
+  # Secure mode (DDS Security): the keystore of deploy/keystore.sh, each service in its own
+  # enclave; empty runs open. In a container the path is the container's: mount the keystore.
+  environment:
+    ECO_DDS_KEYSTORE: ${ECO_DDS_KEYSTORE:-}
 
 # A health file is rewritten every second by a healthy service: healthy while it is fresh.
 x-health: &health

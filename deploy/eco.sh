@@ -29,6 +29,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   iproute2
+  openssl tshark
   libcpp-httplib-dev
   chromium
   python3-matplotlib python3-sklearn
@@ -49,6 +50,8 @@ install() {
   if [ "${#missing[@]}" -gt 0 ]; then
     echo "installing: ${missing[*]}"
     as_root apt-get update -qq
+    # tshark (the capture test) would ask whether non-root users may capture: they may not.
+    echo "wireshark-common wireshark-common/install-setuid boolean false" | as_root debconf-set-selections
     as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
   fi
   # The browser test's driver (playwright-core, exact version in the lock file), not a browser:
@@ -73,6 +76,10 @@ smoke_suite() {
 
 run() {
   smoke_suite
+  # Secure mode: ECO_DDS_KEYSTORE names the keystore; a missing one is created first.
+  if [ -n "${ECO_DDS_KEYSTORE:-}" ] && [ ! -e "$ECO_DDS_KEYSTORE" ]; then
+    "$root/deploy/keystore.sh" create "$ECO_DDS_KEYSTORE"
+  fi
   local set=(--set "simulator.realtime=${ECO_REALTIME:-10}")
   # The IDM reference line, once `deploy/eco.sh eval` has made it.
   if [ -f "$root/out/results/smoke-idm.csv" ]; then
