@@ -106,10 +106,12 @@ echo "== 2. without a valid certificate nothing is heard"
 export ECO_DDS_KEYSTORE="$ks"
 start_spat spat2
 start_policy policy2 --spat-wait-ms 600000
-probe_run foreign "$work/foreign" "eco-emission-monitor:foreign" listen --seconds 8; p_foreign=$last_pid
-probe_run open "" "eco-emission-monitor:open" listen --seconds 8; p_open=$last_pid
-probe_run genuine "$ks" "eco-emission-monitor:genuine" listen --seconds 8; p_genuine=$last_pid
+# The probes listen until the episode is over (SIGTERM ends them with their report).
+probe_run foreign "$work/foreign" "eco-emission-monitor:foreign" listen --seconds 600; p_foreign=$last_pid
+probe_run open "" "eco-emission-monitor:open" listen --seconds 600; p_open=$last_pid
+probe_run genuine "$ks" "eco-emission-monitor:genuine" listen --seconds 600; p_genuine=$last_pid
 run_simulator sim2 "$work/secure2.csv" --deadline-ms 60000 --realtime 40 || fail "the secure simulator failed"
+kill -TERM "$p_foreign" "$p_open" "$p_genuine"
 wait "$p_foreign" "$p_open" "$p_genuine" || fail "a probe failed"
 stop_services
 echo "another CA:  $(probe_line foreign)"
@@ -140,10 +142,11 @@ start_spat spat3
 start_policy policy3 --spat-wait-ms 600000
 # A policy that follows a training run and serves no AV: does it hear weights?
 start_policy follower3 --method mrtl --policy "$src/configs/policies/mrtl-p20/policy.eco" --follow-run rogue-run --vehicle no-such-av
-probe_run forged_spat "$work/forged" "eco-emission-monitor:rogue" spat --target "$tls" --seconds 12; p_spat=$last_pid
-probe_run forged_weights "$work/forged" "eco-emission-monitor:rogue" weights --target rogue-run --seconds 12; p_weights=$last_pid
+probe_run forged_spat "$work/forged" "eco-emission-monitor:rogue" spat --target "$tls" --seconds 600; p_spat=$last_pid
+probe_run forged_weights "$work/forged" "eco-emission-monitor:rogue" weights --target rogue-run --seconds 600; p_weights=$last_pid
 sleep 1
 run_simulator sim3 "$work/secure3.csv" --deadline-ms 60000 --realtime 40 --policies 2 || fail "the secure simulator failed"
+kill -TERM "$p_spat" "$p_weights"
 wait "$p_spat" "$p_weights" || fail "a forged probe failed"
 stop_services
 echo "forged grant: $(probe_line forged_spat); $(probe_line forged_weights)"

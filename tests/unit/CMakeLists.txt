@@ -29,4 +29,19 @@ eco_unit_test(training_test SOURCES training_test.cpp LIBS eco_training)
 eco_unit_test(dashboard_test SOURCES dashboard_test.cpp LIBS eco_dashboard)
 eco_unit_test(report_test SOURCES report_test.cpp LIBS eco_report)
 eco_unit_test(robustness_test SOURCES robustness_test.cpp LIBS eco_control)
+# Two keystores of deploy/keystore.sh (ours and a stranger's), made at build time: ctest runs
+# every case in its own process, and each would otherwise make its own.
+set(dds_keystores ${CMAKE_CURRENT_BINARY_DIR}/dds_security_keystores)
+add_custom_command(
+  OUTPUT ${dds_keystores}/stamp
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${dds_keystores}
+  COMMAND ${CMAKE_SOURCE_DIR}/deploy/keystore.sh create ${dds_keystores}/ours --days 3650
+  COMMAND ${CMAKE_SOURCE_DIR}/deploy/keystore.sh create ${dds_keystores}/theirs --days 3650
+  COMMAND ${CMAKE_COMMAND} -E touch ${dds_keystores}/stamp
+  DEPENDS ${CMAKE_SOURCE_DIR}/deploy/keystore.sh
+  COMMENT "DDS Security keystores for dds_security_test"
+  VERBATIM)
+add_custom_target(dds_security_keystores DEPENDS ${dds_keystores}/stamp)
 eco_unit_test(dds_security_test SOURCES dds_security_test.cpp LIBS eco_dds)
+add_dependencies(dds_security_test dds_security_keystores)
+target_compile_definitions(dds_security_test PRIVATE ECO_TEST_KEYSTORES="${dds_keystores}")

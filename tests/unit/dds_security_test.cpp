@@ -1,10 +1,11 @@
 // The secure participant's set-up: enclave names, keystore files, the Fast DDS properties, and
-// the checks that name a bad file before Fast DDS refuses it. Keystores come from
-// deploy/keystore.sh, made once for the suite in a temporary folder.
+// the checks that name a bad file before Fast DDS refuses it. The keystores "ours" and "theirs"
+// (other CAs) come from deploy/keystore.sh at build time (ECO_TEST_KEYSTORES); tests that damage
+// files do so in copies.
 #include <gtest/gtest.h>
 #include <stdlib.h>
+#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -40,17 +41,13 @@ class KeystoreTest : public ::testing::Test {
     root_ = new fs::path(fs::temp_directory_path() /
                          ("eco-dds-security-test-" + std::to_string(::getpid())));
     fs::remove_all(*root_);
-    for (const char* name : {"ours", "theirs"}) {
-      const std::string cmd = std::string(ECO_SOURCE_DIR) + "/deploy/keystore.sh create " +
-                              (*root_ / name).string() + " >/dev/null";
-      ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    }
+    fs::create_directories(*root_);
   }
   static void TearDownTestSuite() {
     fs::remove_all(*root_);
     delete root_;
   }
-  static fs::path keystore(const char* name) { return *root_ / name; }
+  static fs::path keystore(const char* name) { return fs::path(ECO_TEST_KEYSTORES) / name; }
   // A keystore holding a copy of one enclave of "ours", which a test may damage.
   static fs::path copy_of(const std::string& enclave) {
     const fs::path copy = *root_ / ("copy-" + std::to_string(copies_++));
@@ -63,7 +60,7 @@ class KeystoreTest : public ::testing::Test {
                   copy / "enclaves" / "governance.p7s");
     return copy;
   }
-  static fs::path* root_;
+  static fs::path* root_;  // this process's copies
   inline static int copies_ = 0;
 };
 fs::path* KeystoreTest::root_ = nullptr;
