@@ -2,7 +2,8 @@
 # DDS Security with real processes on loopback (keystore from deploy/keystore.sh, in a temp dir):
 #   0. the keystore: fixed file names, key modes, grants in step with libs/dds/topics.hpp, errors;
 #      a participant with missing or bad files fails naming the file
-#   1. the secure deployment gives the in-process results (trajectory digest, CO2)
+#   1. the secure deployment gives the in-process results (trajectory digest, CO2), and a secure
+#      training run the open run's policy file, byte for byte
 #   2. participants without a valid certificate (another CA, or none) hear nothing
 #   3. a valid participant without the permission cannot publish SPaT or weights; with a forged
 #      grant it publishes to nobody, and the policy drives exactly as without it (while in the
@@ -87,6 +88,17 @@ for x, y in zip(a, b):
             assert x[k] == y[k], (x["scenario_id"], k, x[k], y[k])
     print(x["scenario_id"], "co2", x["co2_g_per_veh"], "trajectory", x["trajectory_digest"], "identical")
 PY
+echo "== 1b. a secure training run (trainer and rollout workers over DDS) gives the open run's policy"
+cp "$src/tests/integration/data/training-tiny.yaml" "$work/training.yaml"
+sed -i "s|\.\./\.\./\.\./|$src/|; s/^iterations: 3/iterations: 2/" "$work/training.yaml"
+for mode in open secure; do
+  k=""; [ "$mode" = secure ] && k="$ks"
+  ECO_DDS_KEYSTORE="$k" "$svc/trainer/eco-trainer" --config "$work/training.yaml" --catalog "$catalog" \
+    --domain "$domain" --out "$work/train-$mode" >"$work/train-$mode.log" 2>&1 || fail "the $mode training run failed"
+done
+cmp -s "$work/train-open/policy.eco" "$work/train-secure/policy.eco" || fail "secure and open training differ"
+echo "policy.eco of 2 iterations identical, open and secure"
+
 baseline="$(python3 -c "
 import csv, sys
 print(next(r['trajectory_digest'] for r in csv.DictReader(open(sys.argv[1])) if r['scenario_id'] == 'a0001-p20'))" "$work/in.csv")"
