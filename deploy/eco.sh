@@ -29,7 +29,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   iproute2
-  openssl tshark
+  openssl libssl-dev tshark
   libcpp-httplib-dev
   chromium
   python3-matplotlib python3-sklearn
