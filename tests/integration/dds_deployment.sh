@@ -36,21 +36,8 @@ column() {  # file name -> value of that column in the first row
 echo "== 1. equivalence: --transport dds equals the in-process evaluation"
 "$svc/eval/eco-eval" --catalog "$catalog" --method nominal --config "$short" --out "$work/in.csv" --quiet --jobs 2 >/dev/null
 "$svc/eval/eco-eval" --catalog "$catalog" --method nominal --config "$short" --out "$work/dds.csv" --quiet --transport dds >/dev/null
-python3 - "$work/in.csv" "$work/dds.csv" <<'PY' || fail "in-process and DDS results differ"
-import csv, sys
-a = list(csv.DictReader(open(sys.argv[1])))
-b = list(csv.DictReader(open(sys.argv[2])))
-assert len(a) == len(b) == 3, (len(a), len(b))
-for x, y in zip(a, b):
-    for k in x:
-        if k == "wall_s":
-            continue
-        if k in ("co2_g_per_veh", "sumo_co2_g_per_veh"):
-            assert abs(float(x[k]) - float(y[k])) <= 1e-9 * abs(float(x[k])), (k, x[k], y[k])
-        else:
-            assert x[k] == y[k], (x["scenario_id"], k, x[k], y[k])
-    print(x["scenario_id"], "co2", x["co2_g_per_veh"], "trajectory", x["trajectory_digest"], "identical")
-PY
+python3 "$src/tests/integration/same_results.py" "$work/in.csv" "$work/dds.csv" 3 ||
+  fail "in-process and DDS results differ"
 
 echo "== 2. a policy killed with SIGKILL mid-episode, then restarted"
 start_spat

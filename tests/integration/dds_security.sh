@@ -73,21 +73,8 @@ t0=$(date +%s%N)
 ECO_DDS_KEYSTORE="$ks" "$svc/eval/eco-eval" --catalog "$catalog" --method nominal --config "$short" \
   --out "$work/secure.csv" --quiet --transport dds >/dev/null || fail "the secure evaluation failed"
 echo "secure --transport dds: $(( ($(date +%s%N) - t0) / 1000000 )) ms for 3 episodes"
-python3 - "$work/in.csv" "$work/secure.csv" <<'PY' || fail "in-process and secure DDS results differ"
-import csv, sys
-a = list(csv.DictReader(open(sys.argv[1])))
-b = list(csv.DictReader(open(sys.argv[2])))
-assert len(a) == len(b) == 3, (len(a), len(b))
-for x, y in zip(a, b):
-    for k in x:
-        if k == "wall_s":
-            continue
-        if k in ("co2_g_per_veh", "sumo_co2_g_per_veh"):
-            assert abs(float(x[k]) - float(y[k])) <= 1e-9 * abs(float(x[k])), (k, x[k], y[k])
-        else:
-            assert x[k] == y[k], (x["scenario_id"], k, x[k], y[k])
-    print(x["scenario_id"], "co2", x["co2_g_per_veh"], "trajectory", x["trajectory_digest"], "identical")
-PY
+python3 "$src/tests/integration/same_results.py" "$work/in.csv" "$work/secure.csv" 3 ||
+  fail "in-process and secure DDS results differ"
 echo "== 1b. a secure training run (trainer and rollout workers over DDS) gives the open run's policy"
 cp "$src/tests/integration/data/training-tiny.yaml" "$work/training.yaml"
 sed -i "s|\.\./\.\./\.\./|$src/|; s/^iterations: 3/iterations: 2/" "$work/training.yaml"
