@@ -6,32 +6,10 @@
 set -euo pipefail
 bin="$1"
 src="$(cd "$2" && pwd)"
-work="$(mktemp -d)"
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; for f in "$work"/*.log; do echo "== $f"; tail -5 "$f"; done >&2; exit 1; }
-
-svc="$bin/services"
-sim="$svc/simulator/eco-simulator"
-short="$src/tests/integration/data/short.yaml"
 domain=$((140 + $$ % 60))   # a domain of its own: parallel tests must not hear each other
-
-"$svc/scenarios/eco-scenarios" generate --suite "$src/tests/integration/data/tiny.yaml" --out "$work/suite" --quiet >/dev/null
-catalog="$work/suite/catalog.csv"
-
-start_spat() { "$svc/spat/eco-spat" --config "$src/configs/services/spat.yaml" --domain "$domain" >>"$work/spat.log" 2>&1 & pids+=($!); }
-start_policy() {  # log-name args...
-  local log="$1"; shift
-  "$svc/policy/eco-policy" --config "$src/configs/services/policy.yaml" --evaluation "$short" --domain "$domain" "$@" >>"$work/$log.log" 2>&1 &
-  pids+=($!); last_pid=$!
-}
-column() {  # file name -> value of that column in the first row
-  python3 -c "import csv,sys; print(next(csv.DictReader(open(sys.argv[1])))[sys.argv[2]])" "$1" "$2"
-}
+# shellcheck source=services_lib.sh
+source "$src/tests/integration/services_lib.sh"
+sim="$svc/simulator/eco-simulator"
 
 echo "== 1. equivalence: --transport dds equals the in-process evaluation"
 "$svc/eval/eco-eval" --catalog "$catalog" --method nominal --config "$short" --out "$work/in.csv" --quiet --jobs 2 >/dev/null
@@ -40,7 +18,7 @@ python3 "$src/tests/integration/same_results.py" "$work/in.csv" "$work/dds.csv" 
   fail "in-process and DDS results differ"
 
 echo "== 2. a policy killed with SIGKILL mid-episode, then restarted"
-start_spat
+start_spat spat
 start_policy policy
 policy_pid=$last_pid
 "$sim" --config "$src/configs/services/simulator.yaml" --evaluation "$short" --catalog "$catalog" \
@@ -73,7 +51,7 @@ import re, sys
 for vid, depart in re.findall(r'id=\"(W[^\"]*)\" type=\"av\" route=\"[^\"]*\" depart=\"([0-9.]+)\"', open(sys.argv[1]).read()):
     if float(depart) > 30: print(vid)" "$routes" | head -3)
 [ "${#avs[@]}" -eq 3 ] || fail "the scenario has fewer than 3 AVs"
-start_spat
+start_spat spat
 exclude=()
 for i in 0 1 2; do
   start_policy "obu$i" --vehicle "${avs[$i]}"
@@ -92,7 +70,7 @@ grep "eco-policy: sent" "$work"/obu*.log "$work/pooled.log"
 
 echo "== 5. a SUMO example network with several traffic lights, nominal controller"
 grid=/usr/share/sumo/tools/game/grid6
-start_spat
+start_spat spat
 start_policy policy5
 "$sim" --config "$src/configs/services/simulator.yaml" --evaluation "$short" --net "$grid/grid6.net.xml" \
   --routes "$grid/grid6.rou.xml" --av-type DEFAULT_VEHTYPE --domain "$domain" --out "$work/grid.csv" >"$work/sim5.log" 2>&1 \

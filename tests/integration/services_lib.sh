@@ -1,0 +1,31 @@
+# Shared by the tests that run the deployed services over loopback DDS (sourced): a work folder
+# cleaned up with every started process, the tiny suite, and starters for the SPaT and policy
+# services on the caller's domain. Expects bin, src and domain set.
+work="$(mktemp -d)"
+pids=()
+cleanup() {
+  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; for f in "$work"/*.log; do echo "== $f"; tail -8 "$f"; done >&2; exit 1; }
+
+svc="$bin/services"
+short="$src/tests/integration/data/short.yaml"
+
+"$svc/scenarios/eco-scenarios" generate --suite "$src/tests/integration/data/tiny.yaml" --out "$work/suite" --quiet >/dev/null
+catalog="$work/suite/catalog.csv"
+
+column() {  # file name -> value of that column in the first row
+  python3 -c "import csv,sys; print(next(csv.DictReader(open(sys.argv[1])))[sys.argv[2]])" "$1" "$2"
+}
+start_spat() {  # log extra-args...
+  local log="$1"; shift
+  "$svc/spat/eco-spat" --config "$src/configs/services/spat.yaml" --domain "$domain" "$@" >>"$work/$log.log" 2>&1 &
+  pids+=($!)
+}
+start_policy() {  # log extra-args...; the policy's pid in last_pid
+  local log="$1"; shift
+  "$svc/policy/eco-policy" --config "$src/configs/services/policy.yaml" --evaluation "$short" --domain "$domain" "$@" >>"$work/$log.log" 2>&1 &
+  pids+=($!); last_pid=$!
+}
