@@ -9,6 +9,7 @@ nominal:             # the GLOSA-style nominal controller (Algorithm 1 of the pa
   max_accel_m_s2: 2.6
   max_decel_m_s2: 4.5
   min_speed_m_s: 0.5 # below this a vehicle is queued: IDM instead of glide/keep
+  min_arrival_speed_m_s: 6.0  # a glide that would reach the stop line slower stops by IDM instead
   idm:               # its IDM fallback: the human drivers' parameters
     accel_m_s2: 2.6
     decel_m_s2: 4.5
@@ -18,6 +19,11 @@ nominal:             # the GLOSA-style nominal controller (Algorithm 1 of the pa
 safety:              # counted per episode for every vehicle (eco-eval's safety columns)
   emergency_decel_m_s2: 4.5  # braking harder than this is emergency braking (SUMO's passenger
                              # car decel and the humans' IDM comfortable bound)
+  safe_following:            # the AVs' safety layer under every command (control/safe_following.hpp)
+    reaction_s: 1.0          # Krauss' safe speed: stop behind the leader after this reaction time
+    decel_m_s2: 4.5          # if it brakes this hard; both vehicles assumed capable of it
+    max_decel_m_s2: 9.0      # emergency braking, used only to keep that bound
+    min_gap_m: 2.5           # left to the leader at standstill (SUMO's minGap)
 # Robustness runs (Figure 4 of the paper), off here; eco-eval --set turns them on, e.g.
 # --set control_noise.sigma2=0.5 or --set spat_impairments.delay_ticks=4.
 # control_noise:       # added to every acceleration an AV's controller commands (in process)

@@ -6,10 +6,12 @@ dds:
 method: nominal          # nominal | idm (pass-through: every AV left to its driver model)
 step_s: 0.5              # the simulation step the accelerations are computed for
 spat_wait_ms: 40         # wait this long for the tick's SPaT before using the newest one held
+max_spat_age_s: 1.0      # older SPaT is not glided on: the AVs drive by IDM until it returns
 nominal:                 # same schema as configs/eval/default.yaml's nominal section
   max_accel_m_s2: 2.6
   max_decel_m_s2: 4.5
   min_speed_m_s: 0.5
+  min_arrival_speed_m_s: 6.0
   idm:
     accel_m_s2: 2.6
     decel_m_s2: 4.5

@@ -39,15 +39,20 @@ NominalAction nominal_action(const Perception& p, const NominalParams& params) {
   const double time_to_green = p.signal->time_to_green_s;
   const double green_end = time_to_green + p.signal->green_duration_s;
   if (time_to_intersection > green_end) return drive_idm();  // this green is out of reach
-  // Arriving in green: never faster than d / T_G (not before the green starts), otherwise as
-  // IDM drives. Already slower than that, it keeps arriving in green (lines 5-6); faster, it
-  // glides down to d / T_G (lines 7-9).
-  const double arrival_cap =
-      time_to_green > 0.0 ? std::min(d / time_to_green, p.speed_limit_m_s) : p.speed_limit_m_s;
-  out.mode = time_to_intersection >= time_to_green ? NominalMode::keep_speed : NominalMode::glide;
-  out.target_speed_m_s = arrival_cap;
-  const double toward_cap = (arrival_cap - v) / params.step_s;
-  out.accel_m_s2 = limit_acceleration(std::min(toward_cap, idm_follow), v, params);
+  if (time_to_intersection >= time_to_green) {
+    // Arrives in green as it drives (lines 5-6).
+    out.mode = NominalMode::keep_speed;
+    out.accel_m_s2 = limit_acceleration(idm_follow, v, params);
+    out.target_speed_m_s = std::max(0.0, v + out.accel_m_s2 * params.step_s);
+    return out;
+  }
+  // Would arrive before the green (lines 7-9): glide, unless the glide ends too slow.
+  const double arrival_speed = 2.0 * d / time_to_green - v;
+  if (arrival_speed < params.min_arrival_speed_m_s) return drive_idm();
+  out.mode = NominalMode::glide;
+  const double glide = 2.0 * (d - v * time_to_green) / (time_to_green * time_to_green);
+  out.accel_m_s2 = limit_acceleration(std::min(glide, idm_follow), v, params);
+  out.target_speed_m_s = std::max(0.0, v + out.accel_m_s2 * params.step_s);
   return out;
 }
 

@@ -2,20 +2,24 @@
 // The nominal policy of the paper (Algorithm 1, "glide or keep speed", after GLOSA): from the
 // time to the intersection T_I = d / v and the signal's time to green T_G and green end
 // T_E = T_G + T_g,
-//   T_G <= T_I <= T_E  → keep the current speed (it arrives in green);
-//   T_G >= T_I         → glide at d / T_G so as to arrive when it turns green;
+//   T_G <= T_I <= T_E  → keep speed: it arrives in green as it drives;
+//   T_G >  T_I         → glide so as to arrive when it turns green;
 //   otherwise          → drive by IDM (it cannot make this green).
-// "Keep speed" is read as "keep arriving in green": the vehicle is not slowed, and may speed up
-// as IDM would as long as it does not reach the stop line before the green starts (speed at most
-// d / T_G); taken literally, a vehicle leaving a queue at walking pace would hold that pace
-// through the whole green. Glide and keep both end in one acceleration: toward the speed cap
-// within one step, bounded by the configured limits and never above what IDM allows behind the
-// leader, so the nominal never closes in on a vehicle faster than a human would. In IDM mode a
-// signal that is not green now acts as a stopped vehicle at the stop line; a deployed policy
-// hands an IDM-mode vehicle to its own driver model (the paper's v_target = v_IDM), which also
-// keeps lane changes (a vehicle whose lane does not continue its route) with that model.
+// Gliding is a constant deceleration that reaches the stop line exactly at T_G, a = 2(d − v·T_G)
+// / T_G², arriving at v_f = 2d / T_G − v (the paper's "gliding (constant deceleration
+// throughout)"; its v_target = d / T_G is the mean speed of that glide). Dropping to d / T_G at
+// once and crawling there costs more CO2 than stopping: NeuralMOVES rates a car crawling at
+// 1–6 m/s near 1.6 g/s and an idling one at 0.79 g/s. For the same reason a glide that would
+// arrive slower than `min_arrival_speed_m_s` is not worth it: the vehicle stops at the red as
+// IDM does. "Keep speed" drives on as IDM would (this library's IDM, behind the leader), since it
+// arrives in green anyway. Every commanded acceleration is bounded by the configured limits and
+// never above what IDM allows behind the leader, so the nominal never closes in on a vehicle
+// faster than a human would. In IDM mode a signal that is not green now acts as a stopped
+// vehicle at the stop line; lane changes (a vehicle whose lane does not continue its route) also
+// stay with the driver model.
 #include "control/idm.hpp"
 #include "control/perception.hpp"
+#include "control/safe_following.hpp"
 
 namespace eco::control {
 
@@ -26,6 +30,10 @@ struct NominalParams {
   double step_s = 0.5;
   // Below this speed T_I is meaningless (a queued vehicle): drive by IDM.
   double min_speed_m_s = 0.5;
+  // A glide arriving slower than this is not worth it (see above): stop by IDM instead.
+  double min_arrival_speed_m_s = 6.0;
+  // The safety layer every AV command passes through (`safety.safe_following` of the config).
+  SafeFollowing safe_following;
 };
 
 enum class NominalMode { keep_speed, glide, idm };

@@ -29,6 +29,13 @@ EvalConfig load_eval_config(const std::filesystem::path& file,
   const config::Section safety = root.section_or_empty("safety");
   c.emergency_decel_m_s2 =
       safety.number_or("emergency_decel_m_s2", {0.1, 20.0}, c.emergency_decel_m_s2);
+  const config::Section following = safety.section_or_empty("safe_following");
+  control::SafeFollowing& f = c.nominal.safe_following;
+  f.reaction_s = following.number_or("reaction_s", {0.0, 5.0}, f.reaction_s);
+  f.decel_m_s2 = following.number_or("decel_m_s2", {0.5, 15.0}, f.decel_m_s2);
+  f.max_decel_m_s2 = following.number_or("max_decel_m_s2", {f.decel_m_s2, 20.0}, f.max_decel_m_s2);
+  f.min_gap_m = following.number_or("min_gap_m", {0.0, 20.0}, f.min_gap_m);
+  following.reject_unknown_keys();
   safety.reject_unknown_keys();
   root.reject_unknown_keys();
   return c;

@@ -106,8 +106,8 @@ EvalRow ScenarioEvaluator::evaluate(const scenario::ScenarioEntry& entry, int se
       imp.seed = derive_seed(imp.seed, entry.scenario_id, static_cast<std::uint64_t>(seed));
       spat_link.emplace(imp);
     }
-    controller.emplace(*policy, scenario::kAvType, t.step_s, std::move(noise),
-                       std::move(spat_link));
+    controller.emplace(*policy, scenario::kAvType, t.step_s, config_.nominal.safe_following,
+                       std::move(noise), std::move(spat_link));
   }
   EvalRow row{entry, method_, seed, runner.run(spec, controller ? &*controller : nullptr)};
   if (seed != 0) std::filesystem::remove(spec.route_file);

@@ -22,7 +22,7 @@ RolloutCollector::RolloutCollector(const Actor& actor, RewardWeights weights,
     : actor_(actor),
       weights_(weights),
       av_type_(av_type),
-      fleet_(av_type, step_s),
+      fleet_(av_type, step_s, actor.nominal_params().safe_following),
       emissions_(emissions),
       emission_batch_(emissions.make_batch()),
       noise_(sampler_seed),
@@ -71,11 +71,11 @@ void RolloutCollector::before_step(double /*time_s*/) {
     const Driver driver = who_drives(actor_.kind(), p, o.nominal);
     if (driver == Driver::paused) {
       close(id, learn::SegmentEnd::truncated, o.raw);  // control pauses: bootstrap here
-      fleet_.apply(id, p.speed_m_s, std::nullopt);
+      fleet_.apply(id, p, std::nullopt);
       continue;
     }
     if (driver == Driver::model) {
-      fleet_.apply(id, p.speed_m_s, std::nullopt);
+      fleet_.apply(id, p, std::nullopt);
       if (open_.contains(id)) pending_.push_back({id, p.speed_m_s, true});
       continue;
     }
@@ -84,7 +84,7 @@ void RolloutCollector::before_step(double /*time_s*/) {
     actor_.policy().sample(input_, workspace_, noise_, action_, log_prob);
     const control::Decision d =
         compose(actor_.kind(), o.nominal, action_(0), p.speed_m_s, actor_.nominal_params());
-    fleet_.apply(id, p.speed_m_s, d.accel_m_s2);
+    fleet_.apply(id, p, d.accel_m_s2);
     Open& open = open_[id];
     open.observations.insert(open.observations.end(), o.raw.data(), o.raw.data() + o.raw.size());
     open.actions.push_back(action_(0));

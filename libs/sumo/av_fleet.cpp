@@ -58,33 +58,65 @@ LocalPerception perceive(const std::string& id) {
   return out;
 }
 
-AvFleet::AvFleet(std::string av_type, double step_s)
-    : av_type_(std::move(av_type)), step_s_(step_s) {}
+namespace {
+// SUMO speed modes: bit 0 safe speed, 1 max acceleration, 2 max deceleration, 3 right of way,
+// 4 no passing a red light.
+constexpr int kDriverModelSpeedMode = 31;
+// Without the safe speed (the safety layer keeps it) and without the comfort deceleration bound
+// (the layer may brake harder to keep it). Approaching a permissive green, where the AV may have
+// to yield inside the junction, SUMO's safe speed stays on: it is where the yielding happens.
+constexpr int kCommandedSpeedMode = 26;
+}  // namespace
+
+AvFleet::AvFleet(std::string av_type, double step_s, control::SafeFollowing safety)
+    : av_type_(std::move(av_type)), step_s_(step_s), safety_(safety) {}
 
 std::vector<std::string> AvFleet::controllable() {
   using libsumo::Vehicle;
   std::vector<std::string> out;
   for (const auto& id : Vehicle::getIDList()) {
     if (released_.contains(id) || Vehicle::getTypeID(id) != av_type_) continue;
-    if (Vehicle::getNextTLS(id).empty()) {
+    const auto next = Vehicle::getNextTLS(id);
+    if (next.empty()) {
       Vehicle::setSpeed(id, -1.0);
+      set_speed_mode(id, kDriverModelSpeedMode);
+      speed_mode_.erase(id);
+      yielding_.erase(id);
       released_.insert(id);
       continue;
+    }
+    // A permissive green ('g': yield to oncoming traffic) is SUMO's junction logic to keep.
+    if (next.front().state == 'g') {
+      yielding_.insert(id);
+    } else {
+      yielding_.erase(id);
     }
     out.push_back(id);
   }
   return out;
 }
 
-void AvFleet::apply(const std::string& id, double speed_m_s, std::optional<double> accel) {
-  if (accel && noise_) accel = noise_->perturb(id, *accel);
+void AvFleet::apply(const std::string& id, const control::Perception& perception,
+                    std::optional<double> accel) {
+  using libsumo::Vehicle;
   if (!accel) {
-    libsumo::Vehicle::setSpeed(id, -1.0);
+    Vehicle::setSpeed(id, -1.0);
+    set_speed_mode(id, kDriverModelSpeedMode);
     return;
   }
-  const double speed = std::max(0.0, speed_m_s + *accel * step_s_);
-  libsumo::Vehicle::setSpeed(id, speed);
+  if (noise_) accel = noise_->perturb(id, *accel);
+  accel = control::keep_safe_speed(*accel, perception, safety_, step_s_);
+  set_speed_mode(id, yielding_.contains(id) ? kDriverModelSpeedMode : kCommandedSpeedMode);
+  const double speed = std::max(0.0, perception.speed_m_s + *accel * step_s_);
+  Vehicle::setSpeed(id, speed);
   commanded_.emplace_back(id, speed);
+}
+
+void AvFleet::set_speed_mode(const std::string& id, int mode) {
+  const auto [it, added] = speed_mode_.try_emplace(id, kDriverModelSpeedMode);
+  if (it->second == mode) return;
+  libsumo::Vehicle::setSpeedMode(id, mode);
+  it->second = mode;
 }
 
 void AvFleet::settle() {

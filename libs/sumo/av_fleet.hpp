@@ -1,12 +1,16 @@
 #pragma once
 // The AVs a controller commands at one step, what each of them perceives, and how a decision
-// reaches SUMO: setSpeed(v + a·dt) with SUMO's safety checks on (never Vehicle::setAcceleration:
+// reaches SUMO: setSpeed(v + a·dt) through the safety layer below (never Vehicle::setAcceleration:
 // in SUMO 1.15 it delivers about half the requested acceleration), or setSpeed(-1) to leave the
 // vehicle to SUMO's own driver model. Past its last signal an AV is handed back to SUMO for good.
-// The safety layer: SUMO's checks stay on for commanded vehicles (speed mode 31: the safe speed
-// behind the leader, the vehicle type's acceleration and deceleration bounds, right of way and no
-// passing a red light), so a command that would be unsafe is held back by SUMO; such commands are
-// counted as limited.
+// The safety layer: every command, control noise included, first keeps the AV's safe speed behind
+// its leader (control/safe_following.hpp); SUMO then applies it with its other checks on (speed
+// mode 26: the vehicle type's acceleration bound, right of way and no passing a red light) and
+// its own safe-speed check off, which would be the human drivers' IDM. Approaching a permissive
+// green (yield to oncoming traffic) all of SUMO's checks stay on: its safe speed is where the
+// junction's yielding lives. Commands SUMO still changes are counted as limited. A vehicle left
+// to its driver model gets all checks back.
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -14,6 +18,7 @@
 
 #include "control/control_noise.hpp"
 #include "control/perception.hpp"
+#include "control/safe_following.hpp"
 
 namespace eco::sumo {
 
@@ -30,13 +35,15 @@ LocalPerception perceive(const std::string& vehicle_id);
 
 class AvFleet {
  public:
-  AvFleet(std::string av_type, double step_s);
+  AvFleet(std::string av_type, double step_s, control::SafeFollowing safety);
   // The AVs with a signal ahead, in SUMO's vehicle order.
   std::vector<std::string> controllable();
   // Applies one decision: an acceleration, or none for SUMO's driver model this step. With
   // control noise set, every commanded acceleration passes through it here, the one place where
-  // a command becomes a speed; a step left to SUMO's driver model gets none.
-  void apply(const std::string& vehicle_id, double speed_m_s, std::optional<double> accel_m_s2);
+  // a command becomes a speed; a step left to SUMO's driver model gets none. `perception`: what
+  // the vehicle perceived this step, for its safety layer.
+  void apply(const std::string& vehicle_id, const control::Perception& perception,
+             std::optional<double> accel_m_s2);
   void set_control_noise(control::ControlNoise noise) { noise_.emplace(std::move(noise)); }
   // After the step: counts the commands SUMO's safety checks did not deliver as commanded.
   void settle();
@@ -46,7 +53,11 @@ class AvFleet {
  private:
   std::string av_type_;
   double step_s_;
+  control::SafeFollowing safety_;
   std::set<std::string> released_;
+  std::set<std::string> yielding_;         // approaching a permissive green this step
+  std::map<std::string, int> speed_mode_;  // SUMO speed mode set, where not the default
+  void set_speed_mode(const std::string& vehicle_id, int mode);
   std::optional<control::ControlNoise> noise_;
   std::vector<std::pair<std::string, double>> commanded_;  // this step: vehicle → speed
   long limited_ = 0;

@@ -16,9 +16,12 @@ control::Perception perceive_with_spat(const std::string& id,
 }
 
 PolicyController::PolicyController(control::Policy& policy, std::string av_type, double step_s,
+                                   control::SafeFollowing safety,
                                    std::optional<control::ControlNoise> noise,
                                    std::optional<spat::ImpairedReceiver> spat_link)
-    : policy_(policy), fleet_(std::move(av_type), step_s), spat_link_(std::move(spat_link)) {
+    : policy_(policy),
+      fleet_(std::move(av_type), step_s, safety),
+      spat_link_(std::move(spat_link)) {
   if (noise) fleet_.set_control_noise(std::move(*noise));
 }
 
@@ -37,7 +40,7 @@ void PolicyController::before_step(double /*time_s*/) {
   const double now = libsumo::Simulation::getTime();
   for (const auto& id : ids) {
     const control::Perception p = perceive_with_spat(id, spat, now);
-    fleet_.apply(id, p.speed_m_s, policy_.acceleration(p));
+    fleet_.apply(id, p, policy_.acceleration(p));
     ++commands_;
   }
 }

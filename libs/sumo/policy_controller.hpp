@@ -23,7 +23,7 @@ class PolicyController final : public AvController {
   // `noise` perturbs every commanded acceleration; `spat_link` stands between the signals and the
   // AVs' SPaT (delay, loss, timing noise). Both absent: the unimpaired evaluation.
   PolicyController(control::Policy& policy, std::string av_type, double step_s,
-                   std::optional<control::ControlNoise> noise = {},
+                   control::SafeFollowing safety, std::optional<control::ControlNoise> noise = {},
                    std::optional<spat::ImpairedReceiver> spat_link = {});
   void before_step(double time_s) override;
   void after_step() override { fleet_.settle(); }

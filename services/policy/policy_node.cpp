@@ -1,6 +1,8 @@
 #include "policy_node.hpp"
 
 #include <iostream>
+#include <limits>
+#include <string>
 
 #include "control/nominal_config.hpp"
 #include "dds/topics.hpp"
@@ -34,6 +36,7 @@ PolicyConfig load_policy_config(const std::filesystem::path& file) {
   c.follow_run = root.text_or("follow_run", "");
   const double step = root.number_or("step_s", {0.05, 2.0}, 0.5);
   c.spat_wait_ms = static_cast<int>(root.integer_or("spat_wait_ms", {0, 10000}, 40));
+  c.max_spat_age_s = root.number_or("max_spat_age_s", {0.0, 60.0}, c.max_spat_age_s);
   c.nominal = control::read_nominal_params(root.section_or_empty("nominal"), step);
   if ((c.method == "mrtl" || c.method == "mtl") && !root.has("policy_file")) {
     throw root.error("policy_file", "method " + c.method + " needs a trained policy file");
@@ -150,16 +153,15 @@ void PolicyNode::serve_tick(const eco_msgs::sim::Clock& clock) {
     const auto p = latest_perception_.find(id);
     if (p == latest_perception_.end() || p->second.first != tick) continue;  // no perception
     sumo::LocalPerception local = p->second.second;
-    const auto s = recent_spat_.find(local.intersection_id);
-    bool stale = !local.intersection_id.empty();
-    if (s != recent_spat_.end() && !s->second.empty()) {
-      // This tick's SPaT, else the newest held (SPaT is a best-effort broadcast).
-      const auto exact = s->second.find(tick);
-      const spat::SpatFrame& frame =
-          exact != s->second.end() ? exact->second : s->second.rbegin()->second;
-      stale = exact == s->second.end();
-      // Without its signal group in that SPaT the AV drives without it (nominal: IDM).
-      control::join_spat(local.perception, frame, local.signal_group, clock.time_s());
+    bool stale = false;
+    if (!local.intersection_id.empty()) {
+      // Without a usable SPaT, or without its signal group in it, the AV drives without a
+      // signal (nominal: IDM).
+      if (const spat::SpatFrame* frame = usable_spat(local.intersection_id, tick, stale)) {
+        control::join_spat(local.perception, *frame, local.signal_group, clock.time_s());
+      } else {
+        ++without_spat_;
+      }
     }
     const std::optional<control::Decision> a = policy_->decide(local.perception);
     eco_msgs::control::ActuationCommand c;
@@ -180,6 +182,34 @@ void PolicyNode::serve_tick(const eco_msgs::sim::Clock& clock) {
   }
 }
 
+const spat::SpatFrame* PolicyNode::usable_spat(const std::string& intersection, std::uint64_t tick,
+                                               bool& stale) {
+  const auto s = recent_spat_.find(intersection);
+  const spat::SpatFrame* frame = nullptr;
+  double age_s = std::numeric_limits<double>::infinity();
+  stale = true;
+  if (s != recent_spat_.end() && !s->second.empty()) {
+    // This tick's SPaT, else the newest held (SPaT is a best-effort broadcast).
+    const auto exact = s->second.find(tick);
+    const auto& [frame_tick, newest] = exact != s->second.end() ? *exact : *s->second.rbegin();
+    stale = exact == s->second.end();
+    age_s =
+        frame_tick <= tick ? static_cast<double>(tick - frame_tick) * config_.nominal.step_s : 0.0;
+    frame = &newest;
+  }
+  const bool usable = frame != nullptr && age_s <= config_.max_spat_age_s;
+  if (!usable && spat_lost_.insert(intersection).second) {
+    std::cerr << "eco-policy: SPaT of intersection " << intersection << " is "
+              << (frame ? "stale (" + std::to_string(age_s) + " s old)" : std::string("missing"))
+              << " at tick " << tick
+              << ": its AVs drive without it (nominal: IDM) until it returns\n";
+  } else if (usable && spat_lost_.erase(intersection) > 0) {
+    std::cerr << "eco-policy: SPaT of intersection " << intersection << " is back at tick " << tick
+              << "\n";
+  }
+  return usable ? frame : nullptr;
+}
+
 void PolicyNode::run(const std::filesystem::path& health_file) {
   service::HealthFile health(health_file);
   while (!service::stop_requested()) {
@@ -193,7 +223,8 @@ void PolicyNode::run(const std::filesystem::path& health_file) {
     for (const auto& clock : clock_.take()) serve_tick(clock);
   }
   std::cerr << "eco-policy: sent " << commands_sent_ << " commands to " << vehicles_served_.size()
-            << " AVs; " << stale_spat_ << " with stale SPaT, " << rejected_ << " inputs refused\n";
+            << " AVs; " << stale_spat_ << " with stale SPaT, " << without_spat_ << " without SPaT, "
+            << rejected_ << " inputs refused\n";
 }
 
 }  // namespace eco::policy_service

@@ -45,7 +45,8 @@ DdsLockstep::DdsLockstep(const SimulatorConfig& config, dds::Participant& partic
                          std::string episode_id)
     : config_(config),
       episode_id_(std::move(episode_id)),
-      fleet_(config.av_type, config.evaluation.timing.step_s),
+      fleet_(config.av_type, config.evaluation.timing.step_s,
+             config.evaluation.nominal.safe_following),
       signals_(participant, dds::topics::kSignalController),
       perception_(participant, dds::topics::kPerception),
       states_(participant, dds::topics::kVehicleState),
@@ -212,7 +213,7 @@ void DdsLockstep::before_step(double /*time_s*/) {
       ++counts_.applied;
       if (c->second.stale_spat()) ++counts_.stale_spat;
       fleet_.apply(
-          a.vehicle_id, a.perception.speed_m_s,
+          a.vehicle_id, a.perception,
           c->second.defer() ? std::nullopt : std::optional<double>(c->second.accel_m_s2()));
       continue;
     }
@@ -227,7 +228,7 @@ void DdsLockstep::before_step(double /*time_s*/) {
       }
       accel = fallback_->acceleration(a.perception);
     }
-    fleet_.apply(a.vehicle_id, a.perception.speed_m_s, accel);
+    fleet_.apply(a.vehicle_id, a.perception, accel);
   }
   report_fallback(fell_back, avs.size());
   ++tick_;

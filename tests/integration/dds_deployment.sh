@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The DDS deployment with real processes on loopback: eco-simulator, eco-spat and eco-policy.
 #   1. equivalence with the in-process evaluation,  2. a policy killed and restarted mid-episode,
-#   3. per-vehicle and pooled policies serving disjoint AVs,  5. a SUMO example network with
+#   3. per-vehicle and pooled policies serving disjoint AVs,  4. SPaT killed mid-episode, then
+#   restarted,  5. a SUMO example network with
 #   several traffic lights,  6. bad input.
 set -euo pipefail
 bin="$1"
@@ -67,6 +68,28 @@ for i in 0 1 2; do
   grep -q "to 1 AVs" "$work/obu$i.log" || fail "on-board policy $i did not serve its AV"
 done
 grep "eco-policy: sent" "$work"/obu*.log "$work/pooled.log"
+
+echo "== 4. SPaT killed with SIGKILL mid-episode: the policy stops gliding on it, then resumes"
+start_spat spat4
+spat_pid=$last_pid
+start_policy policy4
+"$sim" --config "$src/configs/services/simulator.yaml" --evaluation "$short" --catalog "$catalog" \
+  --scenario a0001-p20 --domain "$domain" --out "$work/nospat.csv" --method-label nominal \
+  --realtime 20 >"$work/sim4.log" 2>&1 &
+sim_pid=$!
+sleep 4
+kill -9 "$spat_pid"
+sleep 3
+start_spat spat4b
+wait "$sim_pid" || fail "the simulator did not finish the episode without SPaT"
+kill "${pids[@]}" 2>/dev/null || true; wait 2>/dev/null || true; pids=()
+grep -q "SPaT of intersection .* is stale .*drive without it" "$work/policy4.log" ||
+  fail "the policy did not report the lost SPaT"
+grep -q "SPaT of intersection .* is back" "$work/policy4.log" ||
+  fail "the policy did not report the SPaT's return"
+without=$(grep "eco-policy: sent" "$work/policy4.log" | sed 's/.* \([0-9]*\) without SPaT.*/\1/')
+[ "${without:-0}" -gt 0 ] || fail "no command was computed without SPaT while it was gone"
+echo "SPaT gone for about 3 s: $without commands computed without it; $(column "$work/nospat.csv" collisions) collisions"
 
 echo "== 5. a SUMO example network with several traffic lights, nominal controller"
 grid=/usr/share/sumo/tools/game/grid6

@@ -227,11 +227,42 @@ TEST(Safety, CommandsSumoHoldsBackAreCountedAsLimited) {
   auto emissions = fleet_emissions();
   sumo::EpisodeRunner runner(simulation(), emissions);
   FlatOut policy;
-  sumo::PolicyController controller(policy, "av", 0.5);
+  sumo::PolicyController controller(policy, "av", 0.5, control::SafeFollowing{});
   const auto result = runner.run(road.spec, &controller);
   EXPECT_GT(controller.commands(), 10);
   EXPECT_GT(result.limited_commands, 10);
   EXPECT_LE(result.limited_commands, controller.commands());
+  fs::remove_all(road.dir);
+}
+
+// The AVs' safety layer, not SUMO's IDM, keeps a commanded AV off its leader: flat out towards a
+// car stopped 150 m ahead, the AV is commanded every step (SUMO's own safe speed is off for it),
+// and stops right behind the car without touching it.
+TEST(Safety, TheSafetyLayerStopsAFlatOutAvBehindAStoppedCar) {
+  auto road = red_light_road("behind", "");
+  std::ofstream(road.dir / "road.rou.xml")
+      << "<routes><vType id=\"human\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\"/>"
+         "<vType id=\"av\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\"/>"
+         "<vehicle id=\"parked\" type=\"human\" depart=\"0\" departPos=\"150\">"
+         "<route edges=\"in out\"/><stop lane=\"in_0\" endPos=\"150\" duration=\"1000\"/>"
+         "</vehicle>"
+         "<vehicle id=\"v\" type=\"av\" depart=\"26\" departSpeed=\"10\" departPos=\"base\">"
+         "<route edges=\"in out\"/></vehicle></routes>\n";
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  FlatOut policy;
+  sumo::PolicyController controller(policy, "av", 0.5, control::SafeFollowing{});
+  double gap_at_end = -1.0;
+  road.spec.on_step = [&] {
+    const auto leader = libsumo::Vehicle::getLeader("v", 250.0);
+    if (!leader.first.empty()) gap_at_end = leader.second + libsumo::Vehicle::getMinGap("v");
+    return true;
+  };
+  const auto result = runner.run(road.spec, &controller);
+  EXPECT_GT(controller.commands(), 100);
+  EXPECT_EQ(result.collisions, 0);
+  EXPECT_GE(gap_at_end, control::SafeFollowing{}.min_gap_m - 0.01);
+  EXPECT_LE(gap_at_end, 10.0);  // it did close in: stopped right behind, not far back
   fs::remove_all(road.dir);
 }
 

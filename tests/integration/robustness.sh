@@ -19,9 +19,15 @@ run() {
   "$eval_" --catalog "$work/s/catalog.csv" --method nominal --config "$config" --jobs 2 \
     --out "$work/$out.csv" --quiet "$@" >/dev/null
   # Everything but the wall time, which differs between runs.
-  cut -d, -f1-27 "$work/$out.csv" > "$work/$out.cut"
+  drop_column wall_s < "$work/$out.csv" > "$work/$out.cut"
 }
-digests() { cut -d, -f27 "$work/$1.cut" | tail -n +2; }
+drop_column() {  # name: the CSV on stdin without that column
+  python3 -c "import csv,sys; r=csv.DictReader(sys.stdin); f=[c for c in r.fieldnames if c!=sys.argv[1]]
+w=csv.DictWriter(sys.stdout,f,extrasaction='ignore',lineterminator='\n'); w.writeheader(); w.writerows(r)" "$1"
+}
+digests() {
+  python3 -c "import csv,sys; print('\n'.join(r['trajectory_digest'] for r in csv.DictReader(open(sys.argv[1]))))" "$work/$1.cut"
+}
 
 run plain
 run noise --set control_noise.sigma2=1.0

@@ -19,10 +19,10 @@ catalog="$work/suite/catalog.csv"
 column() {  # file name -> value of that column in the first row
   python3 -c "import csv,sys; print(next(csv.DictReader(open(sys.argv[1])))[sys.argv[2]])" "$1" "$2"
 }
-start_spat() {  # log extra-args...
+start_spat() {  # log extra-args...; the SPaT service's pid in last_pid
   local log="$1"; shift
   "$svc/spat/eco-spat" --config "$src/configs/services/spat.yaml" --domain "$domain" "$@" >>"$work/$log.log" 2>&1 &
-  pids+=($!)
+  pids+=($!); last_pid=$!
 }
 start_policy() {  # log extra-args...; the policy's pid in last_pid
   local log="$1"; shift

@@ -6,6 +6,7 @@
 #include "control/idm.hpp"
 #include "control/nominal.hpp"
 #include "control/policy.hpp"
+#include "control/safe_following.hpp"
 #include "spat/signal_plan.hpp"
 #include "spat/spat_frame.hpp"
 
@@ -170,24 +171,47 @@ spat::MovementTiming red_for(double seconds, double green = 27.0) {
 }
 
 TEST(Nominal, KeepsArrivingInGreen) {
-  // 100 m at 10 m/s: T_I = 10 s; green now for 20 s: arrives in green, may not slow down.
+  // 100 m at 10 m/s: T_I = 10 s; green now for 20 s: arrives in green, drives as IDM would.
   const auto a = control::nominal_action(approaching(10, 100, {spat::LinkColour::green, 0, 20, 20}),
                                          control::NominalParams{});
   EXPECT_EQ(a.mode, control::NominalMode::keep_speed);
   EXPECT_GE(a.accel_m_s2, 0.0);
 }
 
-TEST(Nominal, GlidesToArriveAtGreen) {
-  // 100 m at 10 m/s: T_I = 10 s, green starts in 20 s: glide at d / T_G = 5 m/s.
+TEST(Nominal, GlidesAtConstantDecelerationToArriveAtGreen) {
+  // 160 m at 10 m/s: T_I = 16 s, green starts in 20 s. A constant deceleration of
+  // 2 (160 - 10 * 20) / 20^2 = -0.2 m/s² covers the 160 m in exactly 20 s, arriving at 6 m/s.
+  control::NominalParams params;
+  params.min_arrival_speed_m_s = 5.0;
+  const auto a = control::nominal_action(approaching(10, 160, red_for(20)), params);
+  EXPECT_EQ(a.mode, control::NominalMode::glide);
+  EXPECT_DOUBLE_EQ(a.accel_m_s2, -0.2);
+  EXPECT_DOUBLE_EQ(a.target_speed_m_s, 10 - 0.2 * params.step_s);
+  // Replaying the glide step by step lands on the stop line when the green starts.
+  double v = 10, d = 160;
+  for (double t = 0; t < 20 - 1e-9; t += params.step_s) {
+    const auto step = control::nominal_action(approaching(v, d, red_for(20 - t)), params);
+    ASSERT_EQ(step.mode, control::NominalMode::glide) << t;
+    d -= (v + 0.5 * step.accel_m_s2 * params.step_s) * params.step_s;
+    v += step.accel_m_s2 * params.step_s;
+  }
+  EXPECT_NEAR(d, 0.0, 1e-6);
+  EXPECT_NEAR(v, 6.0, 1e-6);
+}
+
+TEST(Nominal, StopsByIdmRatherThanGlidingToACrawl) {
+  // 100 m at 10 m/s, green in 20 s: the glide would arrive at 2·100/20 − 10 = 0 m/s, below the
+  // 6 m/s worth gliding for: it stops at the red as IDM does.
   const control::NominalParams params;
   const auto a = control::nominal_action(approaching(10, 100, red_for(20)), params);
-  EXPECT_EQ(a.mode, control::NominalMode::glide);
-  EXPECT_DOUBLE_EQ(a.target_speed_m_s, 5.0);
-  EXPECT_DOUBLE_EQ(a.accel_m_s2, -params.max_decel_m_s2);  // 5 m/s lost in one step is too much
-  // Slower than that already, it is not sped up past d / T_G.
+  EXPECT_EQ(a.mode, control::NominalMode::idm);
+  control::NominalParams always = params;
+  always.min_arrival_speed_m_s = 0.0;
+  EXPECT_EQ(control::nominal_action(approaching(10, 100, red_for(20)), always).mode,
+            control::NominalMode::glide);
+  // Slower than d / T_G already, it arrives after the green starts: keep speed.
   const auto slow = control::nominal_action(approaching(4, 100, red_for(20)), params);
   EXPECT_EQ(slow.mode, control::NominalMode::keep_speed);
-  EXPECT_LE(4 + slow.accel_m_s2 * params.step_s, 5.0 + 1e-12);
 }
 
 TEST(Nominal, DrivesIdmWhenTheGreenIsOutOfReach) {
@@ -200,12 +224,12 @@ TEST(Nominal, DrivesIdmWhenTheGreenIsOutOfReach) {
   EXPECT_EQ(control::nominal_action(blind, {}).mode, control::NominalMode::idm);
   control::NominalPolicy policy;
   EXPECT_FALSE(policy.acceleration(blind).has_value());
-  EXPECT_TRUE(policy.acceleration(approaching(10, 100, red_for(20))).has_value());
+  EXPECT_TRUE(policy.acceleration(approaching(10, 160, red_for(20))).has_value());
 }
 
 TEST(Nominal, NeverClosesInFasterThanIdm) {
-  control::Perception p = approaching(10, 100, {spat::LinkColour::green, 0, 20, 20});
-  p.leader = control::Neighbour{6.0, 0.0};  // stopped car 6 m ahead
+  control::Perception p = approaching(10, 160, red_for(20));  // gliding
+  p.leader = control::Neighbour{6.0, 0.0};                    // stopped car 6 m ahead
   const control::NominalParams params;
   const auto a = control::nominal_action(p, params);
   EXPECT_DOUBLE_EQ(a.accel_m_s2, -params.max_decel_m_s2);
@@ -216,6 +240,40 @@ TEST(Nominal, LimitsRejectNonFiniteAndReversing) {
   EXPECT_EQ(control::limit_acceleration(NAN, 5, params), -params.max_decel_m_s2);
   EXPECT_EQ(control::limit_acceleration(99, 5, params), params.max_accel_m_s2);
   EXPECT_DOUBLE_EQ(control::limit_acceleration(-4, 1, params), -2.0);  // stops, never reverses
+}
+
+// Krauss' safe speed, checked against its definition: from v_safe, reacting for tau and then
+// braking at b, the AV stops within gap + the leader's own braking distance at b.
+TEST(SafeFollowing, SafeSpeedStopsBehindABrakingLeader) {
+  const control::SafeFollowing safety;
+  for (double gap : {3.0, 10.0, 40.0}) {
+    for (double leader : {0.0, 5.0, 12.0}) {
+      control::Perception p = approaching(10, 200, red_for(20));
+      p.leader = control::Neighbour{gap, leader};
+      const double v = control::safe_speed(p, safety);
+      const double b = safety.decel_m_s2;
+      const double own = v * safety.reaction_s + v * v / (2 * b);
+      const double room = gap - safety.min_gap_m + leader * leader / (2 * b);
+      EXPECT_NEAR(own, std::max(room, 0.0), 1e-9) << gap << " " << leader;
+    }
+  }
+  control::Perception free = approaching(10, 200, red_for(20));
+  EXPECT_TRUE(std::isinf(control::safe_speed(free, safety)));
+}
+
+TEST(SafeFollowing, LowersOnlyCommandsThatWouldBreakIt) {
+  const control::SafeFollowing safety;
+  control::Perception p = approaching(10, 200, red_for(20));
+  p.leader = control::Neighbour{60.0, 10.0};  // far ahead, same speed: anything goes
+  EXPECT_DOUBLE_EQ(control::keep_safe_speed(2.0, p, safety, 0.5), 2.0);
+  p.leader = control::Neighbour{12.0, 0.0};  // stopped 12 m ahead: v_safe ≈ 5.8 m/s
+  const double a = control::keep_safe_speed(2.0, p, safety, 0.5);
+  EXPECT_NEAR(10 + a * 0.5, control::safe_speed(p, safety), 1e-9);
+  EXPECT_LT(a, -4.5);                       // harder than comfortable braking, to keep the bound
+  p.leader = control::Neighbour{2.0, 0.0};  // a vehicle cut in: emergency braking, no more
+  EXPECT_DOUBLE_EQ(control::keep_safe_speed(0.0, p, safety, 0.5), -safety.max_decel_m_s2);
+  p.speed_m_s = 1.0;
+  EXPECT_DOUBLE_EQ(control::keep_safe_speed(0.0, p, safety, 0.5), -2.0);  // stops, never reverses
 }
 
 TEST(Spat, CycleContextFromAnyPointOfTheCycle) {

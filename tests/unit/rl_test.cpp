@@ -49,7 +49,13 @@ TEST(Observation, ScalesFeaturesAndFlagsAbsentNeighbours) {
   EXPECT_FLOAT_EQ(feature(o.raw, "time_to_green"), 20.0F / 60.0F);
   EXPECT_FLOAT_EQ(feature(o.raw, "cycle_green"), 27.0F / 60.0F);
   EXPECT_FLOAT_EQ(feature(o.raw, "green_stages"), 0.5F);
-  EXPECT_FLOAT_EQ(feature(o.raw, "nominal_glides"), 1.0F);  // 125 m in 16.7 s < 20 s to green
+  // 125 m in 16.7 s < 20 s to green, but the glide would arrive at 5 m/s: stop instead.
+  EXPECT_FLOAT_EQ(feature(o.raw, "nominal_glides"), 0.0F);
+  EXPECT_FLOAT_EQ(feature(o.raw, "nominal_defers"), 1.0F);
+  // 170 m at 10 m/s: 17 s < 20 s to green, arriving at 7 m/s: a glide.
+  const auto glide = rl::observe(approaching(10.0, 170.0), control::NominalParams{});
+  EXPECT_FLOAT_EQ(feature(glide.raw, "nominal_glides"), 1.0F);
+  EXPECT_FLOAT_EQ(feature(glide.raw, "nominal_defers"), 0.0F);
 }
 
 TEST(Observation, StaysFiniteForInfiniteTimesAndMissingSpat) {
@@ -102,7 +108,7 @@ TEST(Actor, UntrainedMrtlDrivesExactlyAsTheNominalAndMtlDoesNot) {
   control::NominalPolicy nominal(params);
   int commanded = 0;
   for (double v : {0.2, 2.0, 8.0, 12.0}) {
-    for (double d : {20.0, 80.0, 200.0}) {
+    for (double d : {20.0, 80.0, 170.0, 200.0}) {
       const auto p = approaching(v, d);
       const auto decision = mrtl.decide(p);
       const auto expected = nominal.decide(p);
