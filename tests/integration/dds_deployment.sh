@@ -89,7 +89,8 @@ grep -q "SPaT of intersection .* is back" "$work/policy4.log" ||
   fail "the policy did not report the SPaT's return"
 without=$(grep "eco-policy: sent" "$work/policy4.log" | sed 's/.* \([0-9]*\) without SPaT.*/\1/')
 [ "${without:-0}" -gt 0 ] || fail "no command was computed without SPaT while it was gone"
-echo "SPaT gone for about 3 s: $without commands computed without it; $(column "$work/nospat.csv" collisions) collisions"
+baseline=$(python3 -c "import csv,sys; print(next(r['collisions'] for r in csv.DictReader(open(sys.argv[1])) if r['scenario_id']=='a0001-p20'))" "$work/in.csv")
+echo "SPaT gone for about 3 s: $without commands computed without it; collisions $(column "$work/nospat.csv" collisions) (with SPaT throughout, in process: $baseline)"
 
 echo "== 5. a SUMO example network with several traffic lights, nominal controller"
 grid=/usr/share/sumo/tools/game/grid6
