@@ -87,6 +87,7 @@ services:
   policy:
     <<: *service
     command: [eco-policy, --config, configs/services/policy.yaml,
+              --method, mrtl, --policy, configs/policies/mrtl-p20/policy.eco,
               --health-file, /run/eco/policy.health]
     healthcheck:
       <<: *health
@@ -94,6 +95,7 @@ services:
     restart: unless-stopped
     x-native:
       command: [eco-policy, --config, configs/services/policy.yaml,
+                --method, mrtl, --policy, configs/policies/mrtl-p20/policy.eco,
                 --health-file, out/run/policy.health]
       healthcheck:
         test: ["CMD-SHELL", "test -n \"$$(find out/run/policy.health -newermt '-3 seconds' 2>/dev/null)\""]

@@ -3,7 +3,7 @@
 #   deploy/eco.sh install   Debian packages the project needs (apt-get; as root or with sudo)
 #   deploy/eco.sh build     configure and build with CMake preset $ECO_PRESET (default release)
 #   deploy/eco.sh run       install + build, then the main job: the V2X deployment (simulator,
-#                           SPaT, nominal policy, emission monitor over DDS) on the default
+#                           SPaT, MRTL policy, emission monitor over DDS) on the default
 #                           scenario at 20 % AV penetration, with the live emission summary and
 #                           the web dashboard (its address is printed first)
 #   deploy/eco.sh eval      install + build, then IDM and the nominal controller evaluated on the
