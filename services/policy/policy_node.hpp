@@ -30,7 +30,7 @@ struct PolicyConfig {
   int spat_wait_ms = 40;
   // SPaT older than this is not glided on: the intersection's AVs drive without a signal (the
   // nominal controller: IDM) until a fresh frame arrives, and the log says so.
-  double max_spat_age_s = 1.0;
+  double max_spat_age_s = 3.0;
 };
 
 PolicyConfig load_policy_config(const std::filesystem::path& file);
@@ -75,6 +75,7 @@ class PolicyNode {
   long stale_spat_ = 0;
   long without_spat_ = 0;            // commands computed without SPaT (missing or too old)
   std::set<std::string> spat_lost_;  // intersections whose AVs drive without SPaT now
+  std::set<std::string> spat_seen_;  // intersections whose SPaT has been usable once
   // The SPaT to act on for an AV at `tick`: this tick's, else the newest held if young enough.
   // Logs when an intersection's SPaT goes missing or stale, and when it returns.
   const spat::SpatFrame* usable_spat(const std::string& intersection, std::uint64_t tick,

@@ -70,27 +70,34 @@ done
 grep "eco-policy: sent" "$work"/obu*.log "$work/pooled.log"
 
 echo "== 4. SPaT killed with SIGKILL mid-episode: the policy stops gliding on it, then resumes"
+wait_for() {  # file pattern seconds: wait until the file has a line matching the pattern
+  local i
+  for ((i = 0; i < $3 * 10; i++)); do grep -q "$2" "$1" 2>/dev/null && return 0; sleep 0.1; done
+  return 1
+}
 start_spat spat4
 spat_pid=$last_pid
 start_policy policy4
 "$sim" --config "$src/configs/services/simulator.yaml" --evaluation "$short" --catalog "$catalog" \
   --scenario a0001-p20 --domain "$domain" --out "$work/nospat.csv" --method-label nominal \
-  --realtime 20 >"$work/sim4.log" 2>&1 &
+  --realtime 10 >"$work/sim4.log" 2>&1 &   # 325 simulated seconds in about 33 s
 sim_pid=$!
-sleep 4
+# The policy logs its first usable SPaT ("received", or "back" after a "missing" first tick).
+wait_for "$work/policy4.log" "SPaT of intersection .* \\(received\\|is back\\)" 15 ||
+  fail "the policy never received SPaT"
 kill -9 "$spat_pid"
-sleep 3
+wait_for "$work/policy4.log" "SPaT of intersection .* is stale .*drive without it" 10 ||
+  fail "the policy did not report the lost SPaT"
+sleep 1
 start_spat spat4b
 wait "$sim_pid" || fail "the simulator did not finish the episode without SPaT"
 kill "${pids[@]}" 2>/dev/null || true; wait 2>/dev/null || true; pids=()
-grep -q "SPaT of intersection .* is stale .*drive without it" "$work/policy4.log" ||
-  fail "the policy did not report the lost SPaT"
-grep -q "SPaT of intersection .* is back" "$work/policy4.log" ||
-  fail "the policy did not report the SPaT's return"
+grep -A100 "is stale" "$work/policy4.log" | grep -q "SPaT of intersection .* is back" ||
+  fail "the policy did not report the SPaT's return after the restart"
 without=$(grep "eco-policy: sent" "$work/policy4.log" | sed 's/.* \([0-9]*\) without SPaT.*/\1/')
 [ "${without:-0}" -gt 0 ] || fail "no command was computed without SPaT while it was gone"
 baseline=$(python3 -c "import csv,sys; print(next(r['collisions'] for r in csv.DictReader(open(sys.argv[1])) if r['scenario_id']=='a0001-p20'))" "$work/in.csv")
-echo "SPaT gone for about 3 s: $without commands computed without it; collisions $(column "$work/nospat.csv" collisions) (with SPaT throughout, in process: $baseline)"
+echo "$without commands computed without SPaT; collisions $(column "$work/nospat.csv" collisions) (with SPaT throughout, in process: $baseline)"
 
 echo "== 5. a SUMO example network with several traffic lights, nominal controller"
 grid=/usr/share/sumo/tools/game/grid6
