@@ -205,11 +205,11 @@ const spat::SpatFrame* PolicyNode::usable_spat(const std::string& intersection, 
               << ": its AVs drive without it (nominal: IDM) until it returns\n";
   } else if (usable && spat_lost_.erase(intersection) > 0) {
     spat_seen_.insert(intersection);
-    std::cerr << "eco-policy: SPaT of intersection " << intersection << " is back at tick "
-              << tick << "\n";
+    std::cerr << "eco-policy: SPaT of intersection " << intersection << " is back at tick " << tick
+              << "\n";
   } else if (usable && spat_seen_.insert(intersection).second) {
-    std::cerr << "eco-policy: SPaT of intersection " << intersection << " received at tick "
-              << tick << "\n";
+    std::cerr << "eco-policy: SPaT of intersection " << intersection << " received at tick " << tick
+              << "\n";
   }
   return usable ? frame : nullptr;
 }
