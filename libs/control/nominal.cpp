@@ -18,18 +18,22 @@ NominalAction nominal_action(const Perception& p, const NominalParams& params) {
       p.leader ? std::optional<Obstacle>(Obstacle{p.leader->gap_m, p.leader->speed_m_s})
                : std::nullopt,
       params.step_s);
-  NominalAction out;
+  // Every mode ends in one acceleration within the limits and the speed it leads to.
+  const auto act = [&](NominalMode mode, double accel) {
+    NominalAction out;
+    out.mode = mode;
+    out.accel_m_s2 = limit_acceleration(accel, v, params);
+    out.target_speed_m_s = std::max(0.0, v + out.accel_m_s2 * params.step_s);
+    return out;
+  };
   const auto drive_idm = [&] {
-    out.mode = NominalMode::idm;
     double a = idm_follow;
     if (p.signal && p.signal->colour != spat::LinkColour::green) {
       a = std::min(a,
                    idm_step_acceleration(params.idm, v, p.speed_limit_m_s,
                                          Obstacle{p.distance_to_stop_line_m, 0.0}, params.step_s));
     }
-    out.accel_m_s2 = limit_acceleration(a, v, params);
-    out.target_speed_m_s = std::max(0.0, v + out.accel_m_s2 * params.step_s);
-    return out;
+    return act(NominalMode::idm, a);
   };
   // Lane changes stay with the driver model: it adapts the speed to find a gap.
   if (!p.signal || v < params.min_speed_m_s || p.needs_lane_change) return drive_idm();
@@ -39,21 +43,13 @@ NominalAction nominal_action(const Perception& p, const NominalParams& params) {
   const double time_to_green = p.signal->time_to_green_s;
   const double green_end = time_to_green + p.signal->green_duration_s;
   if (time_to_intersection > green_end) return drive_idm();  // this green is out of reach
-  if (time_to_intersection >= time_to_green) {
-    // Arrives in green as it drives (lines 5-6).
-    out.mode = NominalMode::keep_speed;
-    out.accel_m_s2 = limit_acceleration(idm_follow, v, params);
-    out.target_speed_m_s = std::max(0.0, v + out.accel_m_s2 * params.step_s);
-    return out;
-  }
+  // Arrives in green as it drives (lines 5-6).
+  if (time_to_intersection >= time_to_green) return act(NominalMode::keep_speed, idm_follow);
   // Would arrive before the green (lines 7-9): glide, unless the glide ends too slow.
   const double arrival_speed = 2.0 * d / time_to_green - v;
   if (arrival_speed < params.min_arrival_speed_m_s) return drive_idm();
-  out.mode = NominalMode::glide;
   const double glide = 2.0 * (d - v * time_to_green) / (time_to_green * time_to_green);
-  out.accel_m_s2 = limit_acceleration(std::min(glide, idm_follow), v, params);
-  out.target_speed_m_s = std::max(0.0, v + out.accel_m_s2 * params.step_s);
-  return out;
+  return act(NominalMode::glide, std::min(glide, idm_follow));
 }
 
 }  // namespace eco::control

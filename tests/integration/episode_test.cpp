@@ -218,20 +218,32 @@ class FlatOut final : public control::Policy {
   }
 };
 
+struct FlatOutRun {
+  sumo::EpisodeResult result;
+  long commands = 0;
+};
+
+// Runs the road's episode with every AV of type "av" commanded flat out through the safety layer.
+FlatOutRun run_flat_out(sumo::EpisodeSpec spec) {
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  FlatOut policy;
+  sumo::PolicyController controller(policy, "av", 0.5, control::SafeFollowing{});
+  FlatOutRun run{runner.run(spec, &controller), 0};
+  run.commands = controller.commands();
+  return run;
+}
+
 TEST(Safety, CommandsSumoHoldsBackAreCountedAsLimited) {
   auto road = red_light_road("limited", "accel=\"1\" maxSpeed=\"30\"");
   std::ofstream(road.dir / "road.rou.xml")
       << "<routes><vType id=\"av\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\" accel=\"1\"/>"
          "<vehicle id=\"v\" type=\"av\" depart=\"30\" departSpeed=\"0\" departPos=\"base\">"
          "<route edges=\"in out\"/></vehicle></routes>\n";
-  auto emissions = fleet_emissions();
-  sumo::EpisodeRunner runner(simulation(), emissions);
-  FlatOut policy;
-  sumo::PolicyController controller(policy, "av", 0.5, control::SafeFollowing{});
-  const auto result = runner.run(road.spec, &controller);
-  EXPECT_GT(controller.commands(), 10);
-  EXPECT_GT(result.limited_commands, 10);
-  EXPECT_LE(result.limited_commands, controller.commands());
+  const auto run = run_flat_out(road.spec);
+  EXPECT_GT(run.commands, 10);
+  EXPECT_GT(run.result.limited_commands, 10);
+  EXPECT_LE(run.result.limited_commands, run.commands);
   fs::remove_all(road.dir);
 }
 
@@ -248,19 +260,15 @@ TEST(Safety, TheSafetyLayerStopsAFlatOutAvBehindAStoppedCar) {
          "</vehicle>"
          "<vehicle id=\"v\" type=\"av\" depart=\"26\" departSpeed=\"10\" departPos=\"base\">"
          "<route edges=\"in out\"/></vehicle></routes>\n";
-  auto emissions = fleet_emissions();
-  sumo::EpisodeRunner runner(simulation(), emissions);
-  FlatOut policy;
-  sumo::PolicyController controller(policy, "av", 0.5, control::SafeFollowing{});
   double gap_at_end = -1.0;
   road.spec.on_step = [&] {
     const auto leader = libsumo::Vehicle::getLeader("v", 250.0);
     if (!leader.first.empty()) gap_at_end = leader.second + libsumo::Vehicle::getMinGap("v");
     return true;
   };
-  const auto result = runner.run(road.spec, &controller);
-  EXPECT_GT(controller.commands(), 100);
-  EXPECT_EQ(result.collisions, 0);
+  const auto run = run_flat_out(road.spec);
+  EXPECT_GT(run.commands, 100);
+  EXPECT_EQ(run.result.collisions, 0);
   EXPECT_GE(gap_at_end, control::SafeFollowing{}.min_gap_m - 0.01);
   EXPECT_LE(gap_at_end, 10.0);  // it did close in: stopped right behind, not far back
   fs::remove_all(road.dir);
