@@ -29,7 +29,7 @@ usage() { sed -n '4,5p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 grants=(
   "simulator|eco/sim/signal_controller eco/v2x/perception eco/v2x/vehicle_state eco/sim/clock eco/v2x/map eco/sim/episode|eco/control/command"
   "spat|eco/v2x/spat|eco/sim/signal_controller"
-  "policy|eco/control/command|eco/sim/clock eco/v2x/perception eco/v2x/spat eco/train/weights"
+  "policy|eco/control/command|eco/v2x/perception eco/v2x/spat eco/train/weights"
   "emission-monitor|eco/fleet/emission_report eco/fleet/trip|eco/sim/episode eco/sim/clock eco/v2x/vehicle_state eco/v2x/spat eco/control/command"
   "trainer|eco/train/weights eco/train/task|eco/train/rollout eco/train/worker_status"
   "rollout-worker|eco/train/rollout eco/train/worker_status|eco/train/weights eco/train/task"

@@ -8,6 +8,12 @@
       <transport_descriptor>
         <transport_id>shm</transport_id>
         <type>SHM</type>
+        <!-- One tick of a large fleet is a burst of a thousand vehicle states and a perception
+             frame of a few hundred KB: the defaults (512 KB, 512 messages per port) overflow, and
+             a reliable writer then resends only after its next heartbeat, a stall of a whole
+             heartbeat period (1,400 ms at p99 with 1,000 AVs). -->
+        <segment_size>4194304</segment_size>
+        <port_queue_capacity>4096</port_queue_capacity>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>udp_loopback</transport_id>
@@ -25,6 +31,13 @@
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
+          <!-- A participant that stops announcing itself (killed, hung, cut off) is dropped, and
+               its endpoints unmatched, after 5 s instead of Fast DDS's 20 s: the bound within
+               which a service notices a lost peer. -->
+          <discovery_config>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
           <initialPeersList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </initialPeersList>
@@ -145,15 +158,14 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
-    <!-- eco/v2x/perception: one frame per AV per tick -->
+    <!-- eco/v2x/perception: one frame per tick with every AV's perception, one instance per simulator -->
     <data_writer profile_name="eco/v2x/perception">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
-             must cover max_instances x max_samples_per_instance. -->
+        <!-- max_samples must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>10000</max_samples>
-          <max_instances>5000</max_instances>
+          <max_samples>128</max_samples>
+          <max_instances>64</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -162,15 +174,14 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
-    <!-- eco/v2x/perception: one frame per AV per tick -->
+    <!-- eco/v2x/perception: one frame per tick with every AV's perception, one instance per simulator -->
     <data_reader profile_name="eco/v2x/perception">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
-             must cover max_instances x max_samples_per_instance. -->
+        <!-- max_samples must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>10000</max_samples>
-          <max_instances>5000</max_instances>
+          <max_samples>128</max_samples>
+          <max_instances>64</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -179,7 +190,8 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
-    <!-- eco/control/command: one command per AV per tick -->
+    <!-- eco/control/command: one batch per policy process and tick, one instance per policy process
+         (an on-board unit is one: thousands of them) -->
     <data_writer profile_name="eco/control/command">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
@@ -196,7 +208,8 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
-    <!-- eco/control/command: one command per AV per tick -->
+    <!-- eco/control/command: one batch per policy process and tick, one instance per policy process
+         (an on-board unit is one: thousands of them) -->
     <data_reader profile_name="eco/control/command">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>

@@ -17,6 +17,15 @@
           <transport_id>udp</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <!-- A participant that stops announcing itself (killed, hung, cut off) is dropped, and
+               its endpoints unmatched, after 5 s instead of Fast DDS's 20 s: the bound within
+               which a service notices a lost peer. -->
+          <discovery_config>
+            <leaseDuration><sec>5</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
     <!-- eco/v2x/spat: keep-last like a broadcast (newest wins), but reliable: a lost SPaT makes
@@ -133,15 +142,14 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
-    <!-- eco/v2x/perception: one frame per AV per tick -->
+    <!-- eco/v2x/perception: one frame per tick with every AV's perception, one instance per simulator -->
     <data_writer profile_name="eco/v2x/perception">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
-             must cover max_instances x max_samples_per_instance. -->
+        <!-- max_samples must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>10000</max_samples>
-          <max_instances>5000</max_instances>
+          <max_samples>128</max_samples>
+          <max_instances>64</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -150,15 +158,14 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
-    <!-- eco/v2x/perception: one frame per AV per tick -->
+    <!-- eco/v2x/perception: one frame per tick with every AV's perception, one instance per simulator -->
     <data_reader profile_name="eco/v2x/perception">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
-        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
-             must cover max_instances x max_samples_per_instance. -->
+        <!-- max_samples must cover max_instances x max_samples_per_instance. -->
         <resourceLimitsQos>
-          <max_samples>10000</max_samples>
-          <max_instances>5000</max_instances>
+          <max_samples>128</max_samples>
+          <max_instances>64</max_instances>
           <max_samples_per_instance>2</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
@@ -167,7 +174,8 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
-    <!-- eco/control/command: one command per AV per tick -->
+    <!-- eco/control/command: one batch per policy process and tick, one instance per policy process
+         (an on-board unit is one: thousands of them) -->
     <data_writer profile_name="eco/control/command">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
@@ -184,7 +192,8 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
-    <!-- eco/control/command: one command per AV per tick -->
+    <!-- eco/control/command: one batch per policy process and tick, one instance per policy process
+         (an on-board unit is one: thousands of them) -->
     <data_reader profile_name="eco/control/command">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>

@@ -170,11 +170,15 @@ void MonitorNode::publish_report(const MonitorSnapshot& snapshot, bool final_rep
 void MonitorNode::watch_peers(WallTime now) {
   if (!spat_ || !commands_) return;
   watch_.heard("spat", spat_->take().size(), now);
-  const auto commands = commands_->take();
-  watch_.heard("policy", commands.size(), now);
-  if (!commands.empty()) {
-    watch_.on_command(commands.back().policy(), commands.back().policy_version());
+  std::size_t commands = 0;
+  const auto batches = commands_->take();
+  const eco_msgs::control::ActuationCommand* newest = nullptr;
+  for (const auto& batch : batches) {
+    commands += batch.commands().size();
+    if (!batch.commands().empty()) newest = &batch.commands().back();
   }
+  watch_.heard("policy", commands, now);
+  if (newest != nullptr) watch_.on_command(newest->policy(), newest->policy_version());
 }
 
 void MonitorNode::record_point(const MonitorSnapshot& snapshot, WallTime now) {

@@ -76,8 +76,8 @@ class MonitorNode {
   AckedWriter<eco_msgs::fleet::TripRecord, eco_msgs::fleet::TripRecordPubSubType> trips_;
   // Heartbeats of the SPaT broadcaster and the policies, with a dashboard only.
   std::optional<dds::Reader<eco_msgs::v2x::Spat, eco_msgs::v2x::SpatPubSubType>> spat_;
-  std::optional<dds::Reader<eco_msgs::control::ActuationCommand,
-                            eco_msgs::control::ActuationCommandPubSubType>>
+  std::optional<
+      dds::Reader<eco_msgs::control::CommandBatch, eco_msgs::control::CommandBatchPubSubType>>
       commands_;
   HealthWatch watch_;
 

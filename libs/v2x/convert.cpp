@@ -115,35 +115,41 @@ Rejection from_message(const eco_msgs::sim::SignalController& m, spat::Controlle
   return std::nullopt;
 }
 
-eco_msgs::v2x::Perception to_message(const sumo::LocalPerception& l, std::uint64_t tick,
-                                     double time_s) {
-  const control::Perception& p = l.perception;
-  eco_msgs::v2x::Perception m;
-  m.vehicle_id(l.vehicle_id);
-  m.tick(tick);
-  m.time_s(time_s);
-  m.speed_m_s(p.speed_m_s);
-  m.accel_m_s2(p.accel_m_s2);
-  m.speed_limit_m_s(p.speed_limit_m_s);
-  m.distance_to_stop_line_m(p.distance_to_stop_line_m);
-  m.lane_length_m(p.lane_length_m);
-  m.lane_index(p.lane_index);
-  m.needs_lane_change(p.needs_lane_change);
-  m.intersection_id(l.intersection_id);
-  m.signal_group(l.signal_group);
-  m.leader(neighbour(p.leader));
-  m.follower(neighbour(p.follower));
-  m.left_leader(neighbour(p.left_leader));
-  m.left_follower(neighbour(p.left_follower));
-  m.right_leader(neighbour(p.right_leader));
-  m.right_follower(neighbour(p.right_follower));
-  return m;
+eco_msgs::v2x::PerceptionFrame to_message(const std::vector<sumo::LocalPerception>& avs,
+                                          const TickId& tick) {
+  eco_msgs::v2x::PerceptionFrame frame;
+  frame.simulation_id(tick.simulation_id);
+  frame.episode_id(tick.episode_id);
+  frame.tick(tick.tick);
+  frame.time_s(tick.time_s);
+  frame.perceptions().reserve(avs.size());
+  for (const auto& l : avs) {
+    const control::Perception& p = l.perception;
+    eco_msgs::v2x::Perception& m = frame.perceptions().emplace_back();
+    m.vehicle_id(l.vehicle_id);
+    m.speed_m_s(p.speed_m_s);
+    m.accel_m_s2(p.accel_m_s2);
+    m.speed_limit_m_s(p.speed_limit_m_s);
+    m.distance_to_stop_line_m(p.distance_to_stop_line_m);
+    m.lane_length_m(p.lane_length_m);
+    m.lane_index(p.lane_index);
+    m.needs_lane_change(p.needs_lane_change);
+    m.intersection_id(l.intersection_id);
+    m.signal_group(l.signal_group);
+    m.leader(neighbour(p.leader));
+    m.follower(neighbour(p.follower));
+    m.left_leader(neighbour(p.left_leader));
+    m.left_follower(neighbour(p.left_follower));
+    m.right_leader(neighbour(p.right_leader));
+    m.right_follower(neighbour(p.right_follower));
+  }
+  return frame;
 }
 
 Rejection from_message(const eco_msgs::v2x::Perception& m, sumo::LocalPerception& l) {
   if (m.vehicle_id().empty()) return "perception without a vehicle id";
-  for (double x : {m.time_s(), m.speed_m_s(), m.accel_m_s2(), m.speed_limit_m_s(),
-                   m.distance_to_stop_line_m(), m.lane_length_m()}) {
+  for (double x : {m.speed_m_s(), m.accel_m_s2(), m.speed_limit_m_s(), m.distance_to_stop_line_m(),
+                   m.lane_length_m()}) {
     if (!finite(x)) return "perception of " + m.vehicle_id() + " has a non-finite value";
   }
   if (m.speed_m_s() < 0.0 || m.speed_limit_m_s() <= 0.0) {

@@ -4,6 +4,7 @@
 // message read from the network is validated here, and a bad one is refused with the reason.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "control/perception.hpp"
 #include "idl/control.h"
@@ -25,8 +26,16 @@ eco_msgs::sim::SignalController to_message(const spat::ControllerState& state, s
 Rejection from_message(const eco_msgs::sim::SignalController& message,
                        spat::ControllerState& state);
 
-eco_msgs::v2x::Perception to_message(const sumo::LocalPerception& perception, std::uint64_t tick,
-                                     double time_s);
+// One tick's perceptions of every AV, as one frame.
+struct TickId {
+  std::string simulation_id;
+  std::string episode_id;
+  std::uint64_t tick = 0;
+  double time_s = 0.0;
+};
+eco_msgs::v2x::PerceptionFrame to_message(const std::vector<sumo::LocalPerception>& avs,
+                                          const TickId& tick);
+// One AV's perception out of a received frame.
 Rejection from_message(const eco_msgs::v2x::Perception& message, sumo::LocalPerception& perception);
 
 // A command is valid for `tick` when it is for that tick, finite and inside the limits.

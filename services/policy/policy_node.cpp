@@ -1,5 +1,8 @@
 #include "policy_node.hpp"
 
+#include <unistd.h>
+
+#include <array>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -23,6 +26,13 @@ class PassThrough final : public control::Policy {
     return std::nullopt;
   }
 };
+
+// Host and process: unique among the policies of a deployment, on one host or several.
+std::string instance_name() {
+  std::array<char, 256> host{};
+  if (::gethostname(host.data(), host.size() - 1) != 0) host[0] = '\0';
+  return "eco-policy@" + std::string(host.data()) + ":" + std::to_string(::getpid());
+}
 
 }  // namespace
 
@@ -63,10 +73,10 @@ PolicyNode::PolicyNode(const PolicyConfig& config, VehicleFilter filter)
       filter_(std::move(filter)),
       policy_(make_policy(config)),
       participant_(config.dds),
-      clock_(participant_, dds::topics::kClock),
       perception_(participant_, dds::topics::kPerception),
       spat_(participant_, dds::topics::kSpat),
-      commands_(participant_, dds::topics::kCommand) {
+      commands_(participant_, dds::topics::kCommand),
+      instance_(instance_name()) {
   if (!config_.follow_run.empty()) weights_.emplace(participant_, dds::topics::kPolicyWeights);
 }
 
@@ -90,7 +100,7 @@ void PolicyNode::absorb_weights() {
   }
 }
 
-void PolicyNode::absorb_inputs() {
+void PolicyNode::absorb_spat() {
   for (const auto& m : spat_.take()) {
     spat::SpatFrame frame;
     if (const auto why = v2x::from_message(m, frame)) {
@@ -101,71 +111,66 @@ void PolicyNode::absorb_inputs() {
     held[frame.tick] = std::move(frame);
     while (held.size() > 16) held.erase(held.begin());
   }
-  for (const auto& m : perception_.take()) {
+}
+
+void PolicyNode::serve_tick(const eco_msgs::v2x::PerceptionFrame& frame) {
+  const std::uint64_t tick = frame.tick();
+  if (frame.episode_id() != episode_id_) {
+    // A new episode: the SPaT held belongs to the old one, except frames of this episode's
+    // first ticks that may have arrived before its first perception. Keep those no newer than
+    // this tick.
+    episode_id_ = frame.episode_id();
+    for (auto& [id, frames] : recent_spat_) {
+      std::erase_if(frames, [&](const auto& f) { return f.first > tick; });
+    }
+  }
+  std::vector<sumo::LocalPerception> served;
+  for (const auto& m : frame.perceptions()) {
     if (!filter_.serves(m.vehicle_id())) continue;
     sumo::LocalPerception p;
     if (const auto why = v2x::from_message(m, p)) {
       if (rejected_++ % 100 == 0) std::cerr << "eco-policy: refused perception: " << *why << "\n";
       continue;
     }
-    latest_perception_[m.vehicle_id()] = {m.tick(), std::move(p)};
-  }
-}
-
-void PolicyNode::serve_tick(const eco_msgs::sim::Clock& clock) {
-  if (clock.episode_id() != episode_id_) {
-    // A new episode: what is held belongs to the old one, except inputs of this episode's first
-    // ticks that may have arrived before its clock. Keep only those no newer than this tick.
-    episode_id_ = clock.episode_id();
-    for (auto& [id, frames] : recent_spat_) {
-      std::erase_if(frames, [&](const auto& f) { return f.first > clock.tick(); });
-    }
-    std::erase_if(latest_perception_, [&](const auto& p) { return p.second.first > clock.tick(); });
-  }
-  const std::uint64_t tick = clock.tick();
-  std::vector<std::string> served;
-  for (const auto& id : clock.avs()) {
-    if (filter_.serves(id)) served.push_back(id);
+    served.push_back(std::move(p));
   }
   if (served.empty()) return;
-  // Every input of the tick was published before its clock, but over other topics: give them
-  // a moment to arrive.
+  // The tick's SPaT comes from eco-spat, over another topic, computed from the signal states
+  // published just before this frame: give it a moment to arrive.
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.spat_wait_ms);
-  const auto complete = [&] {
-    for (const auto& id : served) {
-      const auto p = latest_perception_.find(id);
-      if (p == latest_perception_.end() || p->second.first != tick) return false;
-      const auto& intersection = p->second.second.intersection_id;
-      const auto s = recent_spat_.find(intersection);
-      if (!intersection.empty() && (s == recent_spat_.end() || !s->second.contains(tick))) {
-        return false;
-      }
+  const auto spat_complete = [&] {
+    for (const auto& p : served) {
+      if (p.intersection_id.empty()) continue;
+      const auto s = recent_spat_.find(p.intersection_id);
+      if (s == recent_spat_.end() || !s->second.contains(tick)) return false;
     }
     return true;
   };
-  absorb_inputs();
-  while (!complete() && std::chrono::steady_clock::now() < deadline) {
-    perception_.wait(std::chrono::milliseconds(2));
-    absorb_inputs();
+  absorb_spat();
+  while (!spat_complete()) {
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds(0)) break;
+    spat_.wait(left);
+    absorb_spat();
   }
-  for (const auto& id : served) {
-    const auto p = latest_perception_.find(id);
-    if (p == latest_perception_.end() || p->second.first != tick) continue;  // no perception
-    sumo::LocalPerception local = p->second.second;
+  eco_msgs::control::CommandBatch batch;
+  batch.policy_instance(instance_);
+  batch.tick(tick);
+  for (auto& local : served) {
     bool stale = false;
     if (!local.intersection_id.empty()) {
       // Without a usable SPaT, or without its signal group in it, the AV drives without a
       // signal (nominal: IDM).
-      if (const spat::SpatFrame* frame = usable_spat(local.intersection_id, tick, stale)) {
-        control::join_spat(local.perception, *frame, local.signal_group, clock.time_s());
+      if (const spat::SpatFrame* spat = usable_spat(local.intersection_id, tick, stale)) {
+        control::join_spat(local.perception, *spat, local.signal_group, frame.time_s());
       } else {
         ++without_spat_;
       }
     }
     const std::optional<control::Decision> a = policy_->decide(local.perception);
-    eco_msgs::control::ActuationCommand c;
-    c.vehicle_id(id);
+    eco_msgs::control::ActuationCommand& c = batch.commands().emplace_back();
+    c.vehicle_id(local.vehicle_id);
     c.tick(tick);
     if (stale) ++stale_spat_;
     c.stale_spat(stale);
@@ -176,10 +181,10 @@ void PolicyNode::serve_tick(const eco_msgs::sim::Clock& clock) {
     c.residual_m_s2(d.residual_m_s2);
     c.policy(policy_->name());
     c.policy_version(policy_->version());
-    commands_.write(c);
     ++commands_sent_;
-    vehicles_served_.insert(id);
+    vehicles_served_.insert(local.vehicle_id);
   }
+  commands_.write(batch);
 }
 
 const spat::SpatFrame* PolicyNode::usable_spat(const std::string& intersection, std::uint64_t tick,
@@ -218,13 +223,15 @@ void PolicyNode::run(const std::filesystem::path& health_file) {
   service::HealthFile health(health_file);
   while (!service::stop_requested()) {
     health.beat();
-    if (!clock_.wait(std::chrono::milliseconds(200))) {
-      absorb_inputs();
+    simulators_.update(perception_.matched());
+    spat_services_.update(spat_.matched());
+    if (!perception_.wait(std::chrono::milliseconds(200))) {
+      absorb_spat();
       continue;
     }
     // New weights take over between ticks, never within one.
     absorb_weights();
-    for (const auto& clock : clock_.take()) serve_tick(clock);
+    for (const auto& frame : perception_.take()) serve_tick(frame);
   }
   std::cerr << "eco-policy: sent " << commands_sent_ << " commands to " << vehicles_served_.size()
             << " AVs; " << stale_spat_ << " with stale SPaT, " << without_spat_ << " without SPaT, "

@@ -1,6 +1,7 @@
 #pragma once
-// A vehicle's policy service: for each tick of the simulator's clock it joins every served AV's
-// perception with its intersection's SPaT, asks the driving policy, and sends one command.
+// A vehicle's policy service: for each perception frame of the simulator it joins every served
+// AV's perception with its intersection's SPaT, asks the driving policy, and sends the tick's
+// commands as one batch.
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -10,8 +11,8 @@
 
 #include "control/policy.hpp"
 #include "dds/participant.hpp"
+#include "dds/peer_watch.hpp"
 #include "idl/controlPubSubTypes.h"
-#include "idl/simPubSubTypes.h"
 #include "idl/trainingPubSubTypes.h"
 #include "idl/v2xPubSubTypes.h"
 #include "spat/spat_frame.hpp"
@@ -50,26 +51,24 @@ class PolicyNode {
   void run(const std::filesystem::path& health_file);
 
  private:
-  void serve_tick(const eco_msgs::sim::Clock& clock);
-  void absorb_inputs();
+  void serve_tick(const eco_msgs::v2x::PerceptionFrame& frame);
+  void absorb_spat();
   void absorb_weights();
 
   PolicyConfig config_;
   VehicleFilter filter_;
   std::unique_ptr<control::Policy> policy_;
   dds::Participant participant_;
-  dds::Reader<eco_msgs::sim::Clock, eco_msgs::sim::ClockPubSubType> clock_;
-  dds::Reader<eco_msgs::v2x::Perception, eco_msgs::v2x::PerceptionPubSubType> perception_;
+  dds::Reader<eco_msgs::v2x::PerceptionFrame, eco_msgs::v2x::PerceptionFramePubSubType> perception_;
   dds::Reader<eco_msgs::v2x::Spat, eco_msgs::v2x::SpatPubSubType> spat_;
-  dds::Writer<eco_msgs::control::ActuationCommand, eco_msgs::control::ActuationCommandPubSubType>
-      commands_;
+  dds::Writer<eco_msgs::control::CommandBatch, eco_msgs::control::CommandBatchPubSubType> commands_;
+  std::string instance_;  // this process among the policies: the key of its command batches
   std::optional<
       dds::Reader<eco_msgs::training::PolicyWeights, eco_msgs::training::PolicyWeightsPubSubType>>
       weights_;
-  // Recent SPaT per intersection by tick, and the newest perception per vehicle. Ticks restart
-  // with every episode, so both are cleared when the clock's episode changes.
+  // Recent SPaT per intersection by tick. Ticks restart with every episode, so it is cleared
+  // when the perception frames' episode changes.
   std::map<std::string, std::map<std::uint64_t, spat::SpatFrame>> recent_spat_;
-  std::map<std::string, std::pair<std::uint64_t, sumo::LocalPerception>> latest_perception_;
   std::string episode_id_;
   long rejected_ = 0;
   long stale_spat_ = 0;
@@ -80,6 +79,9 @@ class PolicyNode {
   // Logs when an intersection's SPaT goes missing or stale, and when it returns.
   const spat::SpatFrame* usable_spat(const std::string& intersection, std::uint64_t tick,
                                      bool& stale);
+  // The peers the policy depends on, logged when they come and go.
+  dds::PeerWatch simulators_{"eco-policy", "the simulator"};
+  dds::PeerWatch spat_services_{"eco-policy", "the SPaT service"};
   long commands_sent_ = 0;
   std::set<std::string> vehicles_served_;
 };

@@ -13,6 +13,12 @@
 #include "v2x/convert.hpp"
 
 namespace eco::simulator {
+namespace {
+
+// The key of this simulator's clock and perception frames.
+constexpr const char* kSimulationId = "eco-simulator";
+
+}  // namespace
 
 SimulatorConfig load_simulator_config(const std::filesystem::path& file) {
   const config::Section root = config::load_file(file);
@@ -62,11 +68,11 @@ void DdsLockstep::wait_for_policy() {
   const auto until =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(config_.wait_for_policy_s);
   // Every endpoint of the first tick must be matched, or its volatile samples are lost: the
-  // policies' readers of clock and perception and writers of commands, and a SPaT service.
+  // policies' readers of perception and writers of commands, and a SPaT service.
   const auto expected = static_cast<std::size_t>(std::max(config_.expected_policies, 0));
   const auto ready = [&] {
-    return commands_.matched() >= expected && clock_.matched() >= expected &&
-           perception_.matched() >= expected && signals_.matched() >= (expected > 0 ? 1u : 0u);
+    return commands_.matched() >= expected && perception_.matched() >= expected &&
+           signals_.matched() >= (expected > 0 ? 1u : 0u);
   };
   while (!ready() && std::chrono::steady_clock::now() < until) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -76,8 +82,8 @@ void DdsLockstep::wait_for_policy() {
     // first ticks' samples may miss the unmatched endpoints.
     std::cerr << "eco-simulator: starting after " << config_.wait_for_policy_s
               << " s without every policy endpoint matched (commands " << commands_.matched()
-              << ", clock " << clock_.matched() << ", perception " << perception_.matched()
-              << " of " << expected << "; SPaT service " << signals_.matched() << ")\n";
+              << ", perception " << perception_.matched() << " of " << expected << "; SPaT service "
+              << signals_.matched() << ")\n";
   }
 }
 
@@ -108,29 +114,55 @@ void DdsLockstep::publish_maps() {
   }
 }
 
-void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, double now) {
-  using libsumo::Vehicle;
+// The perception frame opens the tick for the policies, so it goes first (after the signal
+// states, if not out yet): the vehicle states, for the monitor only, are written while the
+// policies decide. The clock closes the tick for the monitor.
+// The signal states of the coming tick, from which eco-spat computes its SPaT.
+void DdsLockstep::publish_signals() {
+  if (signals_sent_ == tick_) return;
+  const double now = libsumo::Simulation::getTime();
   for (const auto& [id, state] : lights_.states())
     signals_.write(v2x::to_message(state, tick_, now));
-  for (const auto& id : Vehicle::getIDList()) {
-    eco_msgs::v2x::VehicleState s;
-    s.vehicle_id(id);
-    s.tick(tick_);
-    s.time_s(now);
-    s.vehicle_type(Vehicle::getTypeID(id));
-    s.is_av(s.vehicle_type() == config_.av_type);
-    s.lane_id(Vehicle::getLaneID(id));
-    s.lane_position_m(Vehicle::getLanePosition(id));
-    s.speed_m_s(Vehicle::getSpeed(id));
-    s.accel_m_s2(Vehicle::getAcceleration(id));
-    const auto pos = Vehicle::getPosition(id);
-    s.x_m(pos.x);
-    s.y_m(pos.y);
-    s.sumo_co2_mg_per_s(Vehicle::getCO2Emission(id));
-    states_.write(s);
+  signals_sent_ = tick_;
+}
+
+// Right after SUMO's step the signals of the next tick are known: sent now, eco-spat turns them
+// into that tick's SPaT while the simulator does its own bookkeeping and perceives the AVs, so
+// the SPaT hop is off the control loop's critical path.
+void DdsLockstep::after_step() {
+  fleet_.settle();
+  publish_signals();
+}
+
+void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, double now) {
+  using libsumo::Vehicle;
+  publish_signals();
+  if (!avs.empty())
+    perception_.write(v2x::to_message(avs, {kSimulationId, episode_id_, tick_, now}));
+  // Gathering every vehicle's state costs SUMO a lookup per vehicle and value, and the topic is
+  // volatile: without a reader (an evaluation through the deployment has no monitor) there is no
+  // one to tell.
+  if (states_.matched() > 0) {
+    for (const auto& id : Vehicle::getIDList()) {
+      eco_msgs::v2x::VehicleState s;
+      s.vehicle_id(id);
+      s.tick(tick_);
+      s.time_s(now);
+      s.vehicle_type(Vehicle::getTypeID(id));
+      s.is_av(s.vehicle_type() == config_.av_type);
+      s.lane_id(Vehicle::getLaneID(id));
+      s.lane_position_m(Vehicle::getLanePosition(id));
+      s.speed_m_s(Vehicle::getSpeed(id));
+      s.accel_m_s2(Vehicle::getAcceleration(id));
+      const auto pos = Vehicle::getPosition(id);
+      s.x_m(pos.x);
+      s.y_m(pos.y);
+      s.sumo_co2_mg_per_s(Vehicle::getCO2Emission(id));
+      states_.write(s);
+    }
   }
   eco_msgs::sim::Clock clock;
-  clock.simulation_id("eco-simulator");
+  clock.simulation_id(kSimulationId);
   clock.episode_id(episode_id_);
   clock.tick(tick_);
   clock.time_s(now);
@@ -138,11 +170,7 @@ void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, do
   clock.commands_applied(counts_.applied);
   clock.commands_missed(counts_.missed);
   clock.commands_stale_spat(counts_.stale_spat);
-  for (const auto& a : avs) {
-    perception_.write(v2x::to_message(a, tick_, now));
-    clock.avs().push_back(a.vehicle_id);
-  }
-  clock_.write(clock);  // last: it closes the tick
+  clock_.write(clock);
 }
 
 std::map<std::string, eco_msgs::control::ActuationCommand> DdsLockstep::collect_commands(
@@ -153,20 +181,22 @@ std::map<std::string, eco_msgs::control::ActuationCommand> DdsLockstep::collect_
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.deadline_ms);
   while (!waiting.empty()) {
-    for (const auto& c : commands_.take()) {
-      if (c.tick() < tick_) continue;  // late answer to an earlier tick: already fell back
-      if (const auto why =
-              v2x::check_command(c, tick_, config_.max_accel_m_s2, config_.max_decel_m_s2)) {
-        if (counts_.invalid++ % 100 == 0)
-          std::cerr << "eco-simulator: refused a command for " << c.vehicle_id() << ": " << *why
-                    << "\n";
-        continue;
+    for (const auto& batch : commands_.take()) {
+      if (batch.tick() < tick_) continue;  // late answer to an earlier tick: already fell back
+      for (const auto& c : batch.commands()) {
+        if (const auto why =
+                v2x::check_command(c, tick_, config_.max_accel_m_s2, config_.max_decel_m_s2)) {
+          if (counts_.invalid++ % 100 == 0)
+            std::cerr << "eco-simulator: refused a command for " << c.vehicle_id() << " from "
+                      << batch.policy_instance() << ": " << *why << "\n";
+          continue;
+        }
+        if (valid.contains(c.vehicle_id())) {
+          ++counts_.duplicated;
+          continue;
+        }
+        if (waiting.erase(c.vehicle_id()) == 1) valid[c.vehicle_id()] = c;
       }
-      if (valid.contains(c.vehicle_id())) {
-        ++counts_.duplicated;
-        continue;
-      }
-      if (waiting.erase(c.vehicle_id()) == 1) valid[c.vehicle_id()] = c;
     }
     const auto left = deadline - std::chrono::steady_clock::now();
     if (waiting.empty() || left <= std::chrono::nanoseconds(0)) break;
@@ -200,6 +230,8 @@ void DdsLockstep::before_step(double /*time_s*/) {
     lights_loaded_ = true;
     publish_maps();
   }
+  policies_.update(commands_.matched());
+  spat_service_.update(signals_.matched());
   const double now = libsumo::Simulation::getTime();
   std::vector<sumo::LocalPerception> avs;
   for (const auto& id : fleet_.controllable()) avs.push_back(sumo::perceive(id));

@@ -1,8 +1,8 @@
 #pragma once
 // The simulator service: one SUMO episode in lockstep with the deployed services. Each tick it
-// publishes the signal controllers, every vehicle's state and every AV's perception, then the
-// clock; it waits for that tick's commands until the deadline, applies them, and steps. An AV
-// whose command is late, missing or invalid falls back to the configured controller and the miss
+// publishes the signal controllers, one frame with every AV's perception, every vehicle's state,
+// then the clock; it waits for that tick's commands until the deadline, applies them, and steps. An
+// AV whose command is late, missing or invalid falls back to the configured controller and the miss
 // is counted: the simulator never waits on a dead service.
 #include <cstdint>
 #include <filesystem>
@@ -12,6 +12,7 @@
 
 #include "control/policy.hpp"
 #include "dds/participant.hpp"
+#include "dds/peer_watch.hpp"
 #include "eval/eval_config.hpp"
 #include "idl/controlPubSubTypes.h"
 #include "idl/simPubSubTypes.h"
@@ -53,12 +54,13 @@ class DdsLockstep final : public sumo::AvController {
  public:
   DdsLockstep(const SimulatorConfig& config, dds::Participant& participant, std::string episode_id);
   void before_step(double time_s) override;
-  void after_step() override { fleet_.settle(); }
+  void after_step() override;
   long limited_commands() const override { return fleet_.limited_commands(); }
   const LockstepCounts& counts() const { return counts_; }
   void wait_for_policy();
 
  private:
+  void publish_signals();
   void publish_tick(const std::vector<sumo::LocalPerception>& avs, double now);
   void publish_maps();
   void report_fallback(std::size_t fell_back, std::size_t avs);
@@ -72,16 +74,19 @@ class DdsLockstep final : public sumo::AvController {
   bool lights_loaded_ = false;
   std::unique_ptr<control::Policy> fallback_;
   std::uint64_t tick_ = 0;
+  std::optional<std::uint64_t> signals_sent_;  // the tick whose signal states are out
+  // The peers of the lockstep, logged when they come and go.
+  dds::PeerWatch policies_{"eco-simulator", "the policies"};
+  dds::PeerWatch spat_service_{"eco-simulator", "the SPaT service"};
   LockstepCounts counts_;
   bool falling_back_ = false;
   std::uint64_t fallback_since_ = 0;
   dds::Writer<eco_msgs::sim::SignalController, eco_msgs::sim::SignalControllerPubSubType> signals_;
-  dds::Writer<eco_msgs::v2x::Perception, eco_msgs::v2x::PerceptionPubSubType> perception_;
+  dds::Writer<eco_msgs::v2x::PerceptionFrame, eco_msgs::v2x::PerceptionFramePubSubType> perception_;
   dds::Writer<eco_msgs::v2x::VehicleState, eco_msgs::v2x::VehicleStatePubSubType> states_;
   dds::Writer<eco_msgs::sim::Clock, eco_msgs::sim::ClockPubSubType> clock_;
   dds::Writer<eco_msgs::v2x::IntersectionMap, eco_msgs::v2x::IntersectionMapPubSubType> maps_;
-  dds::Reader<eco_msgs::control::ActuationCommand, eco_msgs::control::ActuationCommandPubSubType>
-      commands_;
+  dds::Reader<eco_msgs::control::CommandBatch, eco_msgs::control::CommandBatchPubSubType> commands_;
 };
 
 }  // namespace eco::simulator

@@ -1,7 +1,7 @@
 // Control-loop latency of the deployment: the simulator side of one tick (signal controller
-// state, N AV perceptions, the clock) published over DDS on loopback to a real eco-spat and a real
-// eco-policy, until all N commands are back. Prints p50/p99/max per N. SUMO is not involved: the
-// perceptions are synthetic, so the figure is the V2X loop alone.
+// state, then one frame with N AV perceptions) published over DDS on loopback to a real eco-spat
+// and a real eco-policy, until all N commands are back. Prints p50/p99/max per N. SUMO is not
+// involved: the perceptions are synthetic, so the figure is the V2X loop alone.
 //   lockstep_bench BUILD_DIR SOURCE_DIR [ticks]
 #include <signal.h>
 #include <spawn.h>
@@ -59,14 +59,11 @@ int main(int argc, char** argv) {
   eco::dds::Participant participant({src + "/configs/dds/loopback.xml", domain, "lockstep-bench"});
   eco::dds::Writer<eco_msgs::sim::SignalController, eco_msgs::sim::SignalControllerPubSubType>
       signals(participant, eco::dds::topics::kSignalController);
-  eco::dds::Writer<eco_msgs::v2x::Perception, eco_msgs::v2x::PerceptionPubSubType> perception(
-      participant, eco::dds::topics::kPerception);
-  eco::dds::Writer<eco_msgs::sim::Clock, eco_msgs::sim::ClockPubSubType> clock(
-      participant, eco::dds::topics::kClock);
-  eco::dds::Reader<eco_msgs::control::ActuationCommand,
-                   eco_msgs::control::ActuationCommandPubSubType>
+  eco::dds::Writer<eco_msgs::v2x::PerceptionFrame, eco_msgs::v2x::PerceptionFramePubSubType>
+      perception(participant, eco::dds::topics::kPerception);
+  eco::dds::Reader<eco_msgs::control::CommandBatch, eco_msgs::control::CommandBatchPubSubType>
       commands(participant, eco::dds::topics::kCommand);
-  while (commands.matched() == 0 || signals.matched() == 0 || clock.matched() == 0) {
+  while (commands.matched() == 0 || signals.matched() == 0 || perception.matched() == 0) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let discovery settle
@@ -84,14 +81,10 @@ int main(int argc, char** argv) {
       c.phase = now < 27.0 ? 0 : 1;
       const auto begin = std::chrono::steady_clock::now();
       signals.write(eco::v2x::to_message(c, tick, now));
-      eco_msgs::sim::Clock cl;
-      cl.simulation_id("bench");
-      cl.episode_id("bench");
-      cl.tick(tick);
-      cl.time_s(now);
-      cl.step_s(0.5);
+      std::vector<eco::sumo::LocalPerception> avs;
+      std::set<std::string> waiting;
       for (int i = 0; i < n; ++i) {
-        eco::sumo::LocalPerception p;
+        eco::sumo::LocalPerception& p = avs.emplace_back();
         p.vehicle_id = "av" + std::to_string(i);
         p.perception.speed_m_s = 8.0 + 0.001 * i;
         p.perception.speed_limit_m_s = 13.9;
@@ -99,16 +92,15 @@ int main(int argc, char** argv) {
         p.perception.lane_length_m = 400.0;
         p.intersection_id = "C";
         p.signal_group = i % 6;
-        perception.write(eco::v2x::to_message(p, tick, now));
-        cl.avs().push_back(p.vehicle_id);
+        waiting.insert(p.vehicle_id);
       }
-      clock.write(cl);
-      std::set<std::string> waiting(cl.avs().begin(), cl.avs().end());
+      perception.write(eco::v2x::to_message(avs, {"bench", "bench", tick, now}));
       const auto deadline = begin + std::chrono::seconds(2);
       while (!waiting.empty() && std::chrono::steady_clock::now() < deadline) {
         commands.wait(std::chrono::milliseconds(1));
-        for (const auto& c : commands.take()) {
-          if (c.tick() == tick) waiting.erase(c.vehicle_id());
+        for (const auto& batch : commands.take()) {
+          if (batch.tick() != tick) continue;
+          for (const auto& c : batch.commands()) waiting.erase(c.vehicle_id());
         }
       }
       const double ms =

@@ -38,6 +38,8 @@ applied=$(column "$work/failover.csv" commands_applied)
 [ "$missed" -gt 0 ] || fail "no command was missed while the policy was dead"
 [ "$applied" -gt 0 ] || fail "no command was applied"
 grep -q "falling back to idm" "$work/sim.log" || fail "the fallback was not reported"
+# The dead policy's participant is dropped when its DDS lease (5 s) runs out, mid-episode.
+grep -q "lost the policies" "$work/sim.log" || fail "the simulator did not notice the dead policy"
 resumed_ms=$(grep "commands resumed" "$work/sim.log" | tail -1 | sed 's/.*wall_ms \([0-9]*\).*/\1/' || true)
 [ -n "$resumed_ms" ] || fail "commands never resumed after the restart"
 echo "missed $missed, applied $applied; commands resumed $((resumed_ms - restart_ms)) ms after the restart"
@@ -70,11 +72,6 @@ done
 grep "eco-policy: sent" "$work"/obu*.log "$work/pooled.log"
 
 echo "== 4. SPaT killed with SIGKILL mid-episode: the policy stops gliding on it, then resumes"
-wait_for() {  # file pattern seconds: wait until the file has a line matching the pattern
-  local i
-  for ((i = 0; i < $3 * 10; i++)); do grep -q "$2" "$1" 2>/dev/null && return 0; sleep 0.1; done
-  return 1
-}
 start_spat spat4
 spat_pid=$last_pid
 start_policy policy4
@@ -88,12 +85,16 @@ wait_for "$work/policy4.log" "SPaT of intersection .* \\(received\\|is back\\)" 
 kill -9 "$spat_pid"
 wait_for "$work/policy4.log" "SPaT of intersection .* is stale .*drive without it" 10 ||
   fail "the policy did not report the lost SPaT"
-sleep 1
+# The DDS lease (5 s) bounds how long the dead service stays matched.
+wait_for "$work/policy4.log" "lost the SPaT service" 10 ||
+  fail "the policy did not notice that the SPaT service is gone"
 start_spat spat4b
 wait "$sim_pid" || fail "the simulator did not finish the episode without SPaT"
 kill "${pids[@]}" 2>/dev/null || true; wait 2>/dev/null || true; pids=()
 grep -A100 "is stale" "$work/policy4.log" | grep -q "SPaT of intersection .* is back" ||
   fail "the policy did not report the SPaT's return after the restart"
+grep -A100 "lost the SPaT service" "$work/policy4.log" | grep -q "the SPaT service matched" ||
+  fail "the policy did not report the restarted SPaT service"
 without=$(grep "eco-policy: sent" "$work/policy4.log" | sed 's/.* \([0-9]*\) without SPaT.*/\1/')
 [ "${without:-0}" -gt 0 ] || fail "no command was computed without SPaT while it was gone"
 baseline=$(python3 -c "import csv,sys; print(next(r['collisions'] for r in csv.DictReader(open(sys.argv[1])) if r['scenario_id']=='a0001-p20'))" "$work/in.csv")

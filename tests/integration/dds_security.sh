@@ -109,6 +109,9 @@ start_policy policy2 --spat-wait-ms 600000
 probe_run foreign "$work/foreign" "eco-emission-monitor:foreign" listen --seconds 600; p_foreign=$last_pid
 probe_run open "" "eco-emission-monitor:open" listen --seconds 600; p_open=$last_pid
 probe_run genuine "$ks" "eco-emission-monitor:genuine" listen --seconds 600; p_genuine=$last_pid
+# The policy waits for each tick's SPaT without a bound: it must have authenticated the SPaT
+# service before the first tick, or the test would hang instead of failing.
+wait_for "$work/policy2.log" "the SPaT service matched" 120 || fail "the policy never matched the SPaT service"
 run_simulator sim2 "$work/secure2.csv" --deadline-ms 60000 --realtime 40 || fail "the secure simulator failed"
 kill -TERM "$p_foreign" "$p_open" "$p_genuine"
 wait "$p_foreign" "$p_open" "$p_genuine" || fail "a probe failed"
@@ -143,6 +146,7 @@ start_policy policy3 --spat-wait-ms 600000
 start_policy follower3 --method mrtl --policy "$src/configs/policies/mrtl-p20/policy.eco" --follow-run rogue-run --vehicle no-such-av
 probe_run forged_spat "$work/forged" "eco-emission-monitor:rogue" spat --target "$tls" --seconds 600; p_spat=$last_pid
 probe_run forged_weights "$work/forged" "eco-emission-monitor:rogue" weights --target rogue-run --seconds 600; p_weights=$last_pid
+wait_for "$work/policy3.log" "the SPaT service matched" 120 || fail "the policy never matched the SPaT service"
 sleep 1
 run_simulator sim3 "$work/secure3.csv" --deadline-ms 60000 --realtime 40 --policies 2 || fail "the secure simulator failed"
 kill -TERM "$p_spat" "$p_weights"
@@ -164,7 +168,9 @@ start_policy follower4 --method mrtl --policy "$src/configs/policies/mrtl-p20/po
 probe_run open_spat "" "eco-emission-monitor:rogue" spat --target "$tls" --seconds 600; p_spat=$last_pid
 probe_run open_weights "" "eco-emission-monitor:rogue" weights --target rogue-run --seconds 5; p_weights=$last_pid
 sleep 1
-run_simulator sim4 "$work/open4.csv" --policies 2 || fail "the open simulator failed"
+# Paced like the secure runs, so that the episode lasts long enough (8 s) for the forged frames
+# (20 per second) to crowd the policy's SPaT history.
+run_simulator sim4 "$work/open4.csv" --policies 2 --realtime 40 || fail "the open simulator failed"
 wait "$p_weights" || fail "the weights probe failed"
 kill -TERM "$p_spat"; wait "$p_spat" || fail "the SPaT probe failed"   # it reports on SIGTERM
 stop_services

@@ -19,6 +19,11 @@ catalog="$work/suite/catalog.csv"
 column() {  # file name -> value of that column in the first row
   python3 -c "import csv,sys; print(next(csv.DictReader(open(sys.argv[1])))[sys.argv[2]])" "$1" "$2"
 }
+wait_for() {  # file pattern seconds: wait until the file has a line matching the pattern
+  local i
+  for ((i = 0; i < $3 * 10; i++)); do grep -q "$2" "$1" 2>/dev/null && return 0; sleep 0.1; done
+  return 1
+}
 start_spat() {  # log extra-args...; the SPaT service's pid in last_pid
   local log="$1"; shift
   "$svc/spat/eco-spat" --config "$src/configs/services/spat.yaml" --domain "$domain" "$@" >>"$work/$log.log" 2>&1 &
