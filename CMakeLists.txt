@@ -18,6 +18,8 @@ endif()
 
 option(ECO_BUILD_TESTS "Build the test suite" ON)
 option(ECO_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# The `fuzz` preset: the libraries and the libFuzzer targets only (clang, ASan, UBSan).
+option(ECO_FUZZ "Build the libFuzzer targets instead of the services and tests" OFF)
 
 # The shared data of the paper's group (NeuralMOVES weights). Default: the checkout's sibling.
 set(ECO_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder holding data/neuralmoves")
@@ -37,6 +39,11 @@ set_target_properties(sumo::libsumo PROPERTIES IMPORTED_LOCATION "${SUMOCPP_LIBR
 
 add_subdirectory(idl)
 add_subdirectory(libs)
+if(ECO_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(services)
 
 if(ECO_BUILD_TESTS)

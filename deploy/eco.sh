@@ -8,7 +8,10 @@
 #                           the web dashboard (its address is printed first)
 #   deploy/eco.sh eval      install + build, then IDM and the nominal controller evaluated on the
 #                           default suite, printing their tables
-#   deploy/eco.sh test      install + build, then every test (ctest)
+#   deploy/eco.sh test      install + build, then every test (ctest), and the fuzz targets
+#                           (CMake preset fuzz: clang, ASan, UBSan) for a bounded, seeded run
+#   deploy/eco.sh fuzz [S]  install, then each fuzz target for S seconds (default 300), new
+#                           inputs and any crash kept under out/fuzz/
 #   deploy/eco.sh bench     install + build, then the benchmarks (full suite: slow)
 #   deploy/eco.sh train     install + build, then the paper suite and the four trained policies
 #                           (MRTL and MTL at 20 % and 100 %) into configs/policies/<run>/
@@ -23,7 +26,7 @@ build="$root/build/$preset"
 jobs="${ECO_JOBS:-$(nproc)}"
 
 packages=(
-  build-essential cmake ninja-build pkg-config clang-format
+  build-essential cmake ninja-build pkg-config clang-format clang libclang-rt-14-dev
   sumo sumo-tools
   libfastrtps-dev fastddsgen fastdds-tools
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev
@@ -101,6 +104,23 @@ evaluate() {
 
 test_all() {
   (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 900)
+  fuzz_build
+  (cd "$root/build/fuzz" && ctest --output-on-failure --timeout 900)
+}
+fuzz_targets=(fuzz_config fuzz_policy_file fuzz_dds_samples)
+fuzz_build() {
+  cmake --preset fuzz -S "$root" >/dev/null
+  cmake --build "$root/build/fuzz" -j "$jobs" --target fuzz_targets
+}
+fuzz() {
+  fuzz_build
+  local t
+  for t in "${fuzz_targets[@]}"; do
+    mkdir -p "$root/out/fuzz/$t"
+    echo "== $t for $1 s"
+    "$root/build/fuzz/tests/fuzz/$t" -max_total_time="$1" -timeout=10 -rss_limit_mb=2048 \
+      -artifact_prefix="$root/out/fuzz/$t-" "$root/out/fuzz/$t" "$root/build/fuzz/tests/fuzz/corpus/$t"
+  done
 }
 
 paper_suite() {
@@ -135,8 +155,9 @@ case "${1:-}" in
   run) install; build; run ;;
   eval) install; build; evaluate ;;
   test) install; build; test_all ;;
+  fuzz) install; fuzz "${2:-300}" ;;
   bench) install; build; bench ;;
   train) install; build; train ;;
   report) install; build; report ;;
-  *) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+  *) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
 esac

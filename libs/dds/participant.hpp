@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "dds/checked_type.hpp"
 #include "dds/error.hpp"
 
 namespace eco::dds {
@@ -53,7 +54,7 @@ class Writer {
   Writer(Participant& participant, const std::string& topic)
       : participant_(participant),
         writer_(participant.publisher()->create_datawriter_with_profile(
-            participant.topic(topic, eprosima::fastdds::dds::TypeSupport(new PubSubType())),
+            participant.topic(topic, eprosima::fastdds::dds::TypeSupport(new CheckedType<PubSubType>())),
             topic)) {
     if (writer_ == nullptr) throw DdsError("cannot create a writer on " + topic);
   }
@@ -79,7 +80,7 @@ class Reader {
   Reader(Participant& participant, const std::string& topic)
       : participant_(participant),
         reader_(participant.subscriber()->create_datareader_with_profile(
-            participant.topic(topic, eprosima::fastdds::dds::TypeSupport(new PubSubType())),
+            participant.topic(topic, eprosima::fastdds::dds::TypeSupport(new CheckedType<PubSubType>())),
             topic)) {
     if (reader_ == nullptr) throw DdsError("cannot create a reader on " + topic);
   }

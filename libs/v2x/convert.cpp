@@ -9,6 +9,10 @@ constexpr std::size_t kMaxEvents = 16;
 
 bool finite(double x) { return std::isfinite(x); }
 
+constexpr double kMaxTimeS = 1e9;
+constexpr double kMinPhaseS = 1e-3;
+constexpr double kMaxPhaseS = 86400.0;
+
 eco_msgs::v2x::Neighbour neighbour(const std::optional<control::Neighbour>& n) {
   eco_msgs::v2x::Neighbour m;
   m.present(n.has_value());
@@ -104,11 +108,20 @@ Rejection from_message(const eco_msgs::sim::SignalController& m, spat::Controlle
   }
   if (m.phase_index() >= m.phase_states().size()) return "current phase outside the plan";
   if (!finite(m.next_switch_s()) || !finite(m.time_s())) return "signal times are not finite";
+  // Bounds of any real controller. SPaT is computed by stepping through the plan from the next
+  // switch: a switch ages away, or phases too short to move the clock at that magnitude, would
+  // never end that walk.
+  if (m.time_s() < 0.0 || m.time_s() > kMaxTimeS) return "signal time outside [0, 1e9] s";
+  if (m.next_switch_s() < m.time_s() - 1.0 || m.next_switch_s() > m.time_s() + kMaxPhaseS) {
+    return "next switch not within a day of the signal time";
+  }
   s = {m.intersection_id(), {}, m.phase_index(), m.next_switch_s()};
   const std::size_t links = m.phase_states().front().size();
   for (std::size_t i = 0; i < m.phase_states().size(); ++i) {
     const double d = m.phase_durations_s()[i];
-    if (!finite(d) || d <= 0.0) return "signal phase with a non-positive duration";
+    if (!finite(d) || d < kMinPhaseS || d > kMaxPhaseS) {
+      return "signal phase duration outside [0.001 s, 1 day]";
+    }
     if (m.phase_states()[i].size() != links) return "signal phases of different link counts";
     s.plan.phases.push_back({d, m.phase_states()[i]});
   }

@@ -102,4 +102,27 @@ TEST(V2xConvert, ACommandIsValidOnlyForItsTickFiniteAndWithinTheLimits) {
   EXPECT_FALSE(eco::v2x::check_command(c, 7, 2.6, 4.5).has_value());
 }
 
+TEST(V2xConvert, ASignalControllerOutsideAnyRealPlanIsRefused) {
+  const eco::spat::ControllerState real{
+      "C", {{{27, "GGgrrr"}, {3, "yyyrrr"}, {25, "rrrGGg"}, {3, "rrryyy"}}}, 0, 127.0};
+  const auto refusal = [](const eco_msgs::sim::SignalController& m) {
+    eco::spat::ControllerState state;
+    return eco::v2x::from_message(m, state);
+  };
+  const auto message = eco::v2x::to_message(real, 200, 100.0);
+  EXPECT_FALSE(refusal(message).has_value());
+  auto far = message;  // a switch beyond any phase: SPaT would never be computed
+  far.next_switch_s(1e20);
+  EXPECT_TRUE(refusal(far).has_value());
+  auto instant = message;  // phases too short to move the clock
+  instant.phase_durations_s()[1] = 1e-12;
+  EXPECT_TRUE(refusal(instant).has_value());
+  auto ragged = message;
+  ragged.phase_states()[2] = "rr";
+  EXPECT_TRUE(refusal(ragged).has_value());
+  auto beyond = message;
+  beyond.phase_index(4);
+  EXPECT_TRUE(refusal(beyond).has_value());
+}
+
 }  // namespace
