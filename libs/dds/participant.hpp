@@ -54,7 +54,8 @@ class Writer {
   Writer(Participant& participant, const std::string& topic)
       : participant_(participant),
         writer_(participant.publisher()->create_datawriter_with_profile(
-            participant.topic(topic, eprosima::fastdds::dds::TypeSupport(new CheckedType<PubSubType>())),
+            participant.topic(topic,
+                              eprosima::fastdds::dds::TypeSupport(new CheckedType<PubSubType>())),
             topic)) {
     if (writer_ == nullptr) throw DdsError("cannot create a writer on " + topic);
   }
@@ -63,6 +64,15 @@ class Writer {
   Writer& operator=(const Writer&) = delete;
 
   bool write(const T& sample) { return writer_->write(const_cast<T*>(&sample)); }
+  // Tells the readers that this service runs, at most every 250 ms, for the topics whose
+  // liveliness is MANUAL_BY_TOPIC (configs/dds/*.xml; a write tells them too). Called from a
+  // service's main loop, so that a hung loop shows as a lost writer, not only a dead process.
+  void assert_alive() {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_asserted_ < std::chrono::milliseconds(250)) return;
+    writer_->assert_liveliness();
+    last_asserted_ = now;
+  }
   std::size_t matched() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
     writer_->get_publication_matched_status(status);
@@ -72,6 +82,7 @@ class Writer {
  private:
   Participant& participant_;
   eprosima::fastdds::dds::DataWriter* writer_;
+  std::chrono::steady_clock::time_point last_asserted_{};
 };
 
 template <typename T, typename PubSubType>
@@ -80,7 +91,8 @@ class Reader {
   Reader(Participant& participant, const std::string& topic)
       : participant_(participant),
         reader_(participant.subscriber()->create_datareader_with_profile(
-            participant.topic(topic, eprosima::fastdds::dds::TypeSupport(new CheckedType<PubSubType>())),
+            participant.topic(topic,
+                              eprosima::fastdds::dds::TypeSupport(new CheckedType<PubSubType>())),
             topic)) {
     if (reader_ == nullptr) throw DdsError("cannot create a reader on " + topic);
   }
@@ -110,6 +122,12 @@ class Reader {
     eprosima::fastdds::dds::SubscriptionMatchedStatus status;
     reader_->get_subscription_matched_status(status);
     return static_cast<std::size_t>(status.current_count);
+  }
+  // Matched writers whose liveliness (the profile's lease) has not lapsed.
+  std::size_t alive() const {
+    eprosima::fastdds::dds::LivelinessChangedStatus status;
+    reader_->get_liveliness_changed_status(status);
+    return static_cast<std::size_t>(status.alive_count);
   }
 
  private:

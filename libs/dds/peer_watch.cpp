@@ -12,7 +12,7 @@ void PeerWatch::update(std::size_t matched) {
   if (matched == matched_) return;
   const char* endpoints = matched == 1 ? " endpoint" : " endpoints";
   if (matched > matched_) {
-    std::cerr << service_ << ": " << peer_ << " matched (" << matched << endpoints << ")\n";
+    std::cerr << service_ << ": " << peer_ << " is up (" << matched << endpoints << ")\n";
   } else {
     std::cerr << service_ << ": lost " << peer_ << " (" << matched << endpoints << " left)\n";
   }

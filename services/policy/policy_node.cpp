@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <iostream>
 #include <limits>
@@ -151,7 +152,8 @@ void PolicyNode::serve_tick(const eco_msgs::v2x::PerceptionFrame& frame) {
   while (!spat_complete()) {
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::nanoseconds(0)) break;
-    spat_.wait(left);
+    spat_.wait(std::min<std::chrono::nanoseconds>(left, std::chrono::milliseconds(100)));
+    commands_.assert_alive();  // waiting long for SPaT is not being dead
     absorb_spat();
   }
   eco_msgs::control::CommandBatch batch;
@@ -223,8 +225,9 @@ void PolicyNode::run(const std::filesystem::path& health_file) {
   service::HealthFile health(health_file);
   while (!service::stop_requested()) {
     health.beat();
-    simulators_.update(perception_.matched());
-    spat_services_.update(spat_.matched());
+    commands_.assert_alive();
+    simulators_.update(perception_.alive());
+    spat_services_.update(spat_.alive());
     if (!perception_.wait(std::chrono::milliseconds(200))) {
       absorb_spat();
       continue;

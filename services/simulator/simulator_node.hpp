@@ -55,6 +55,9 @@ class DdsLockstep final : public sumo::AvController {
   DdsLockstep(const SimulatorConfig& config, dds::Participant& participant, std::string episode_id);
   void before_step(double time_s) override;
   void after_step() override;
+  // Keeps the perception writer alive for the policies while no tick is served (SUMO loading,
+  // the warm-up).
+  void assert_alive() { perception_.assert_alive(); }
   long limited_commands() const override { return fleet_.limited_commands(); }
   const LockstepCounts& counts() const { return counts_; }
   void wait_for_policy();
@@ -76,7 +79,7 @@ class DdsLockstep final : public sumo::AvController {
   std::uint64_t tick_ = 0;
   std::optional<std::uint64_t> signals_sent_;  // the tick whose signal states are out
   // The peers of the lockstep, logged when they come and go.
-  dds::PeerWatch policies_{"eco-simulator", "the policies"};
+  dds::PeerWatch policies_{"eco-simulator", "the policy service"};
   dds::PeerWatch spat_service_{"eco-simulator", "the SPaT service"};
   LockstepCounts counts_;
   bool falling_back_ = false;

@@ -39,9 +39,11 @@ start_spat spat; spat_pid=$last_pid
 start_policy policy; policy_pid=$last_pid
 "$svc/simulator/eco-simulator" --config "$src/configs/services/simulator.yaml" --evaluation "$short" \
   --catalog "$catalog" --scenario a0001-p20 --domain "$domain" --out "$work/chaos.csv" \
-  --method-label nominal --realtime 6 >"$work/sim.log" 2>&1 &   # 325 simulated s in about 55 s
+  --method-label nominal --realtime 4 >"$work/sim.log" 2>&1 &   # 325 simulated s in about 80 s
 sim_pid=$!
 wait_for "$work/policy.log" "SPaT of intersection .* received" 20 || fail "the policy never received SPaT"
+wait_for "$work/sim.log" "the policy service is up" 10 || fail "the simulator never saw the policy alive"
+sleep 3   # well into the episode
 
 echo "== the policy killed"
 kill -9 "$policy_pid"
@@ -50,12 +52,14 @@ start_policy policy-b
 wait_for "$work/sim.log" "commands resumed" 20 || fail "commands did not resume after the restart"
 
 echo "== the SPaT service killed"
+wait_for "$work/policy-b.log" "the SPaT service is up" 10 || fail "the restarted policy never saw the SPaT service"
 kill -9 "$spat_pid"
-wait_for "$work/policy-b.log" "SPaT of intersection .* is stale .*drive without it" 15 ||
-  fail "the policy did not stop acting on the dead service's SPaT"
 wait_for "$work/policy-b.log" "lost the SPaT service" 15 || fail "the policy did not notice the lost SPaT service"
+# Stale once an AV needs it (at 20 % a minute of simulated time may pass without one).
+wait_for "$work/policy-b.log" "SPaT of intersection .* is stale .*drive without it" 25 ||
+  fail "the policy did not stop acting on the dead service's SPaT"
 start_spat spat-b
-wait_for "$work/policy-b.log" "SPaT of intersection .* is back" 20 || fail "SPaT did not come back"
+wait_for "$work/policy-b.log" "SPaT of intersection .* is back" 25 || fail "SPaT did not come back"
 
 echo "== the emission monitor killed"
 trips >"$work/before.txt"
@@ -72,7 +76,7 @@ collisions=$(column "$work/chaos.csv" collisions)
 [ "$missed" -gt 0 ] || fail "no command was missed while the policy was dead"
 [ "$collisions" -le "$baseline_collisions" ] ||
   fail "$collisions collisions, the undisturbed run had $baseline_collisions"
-grep -q "lost the policies" "$work/sim.log" || fail "the simulator did not log the lost policy"
+grep -q "lost the policy service" "$work/sim.log" || fail "the simulator did not log the lost policy"
 grep -q "lost the SPaT service" "$work/sim.log" || fail "the simulator did not log the lost SPaT service"
 without=$(grep "eco-policy: sent" "$work/policy-b.log" | sed 's/.* \([0-9]*\) without SPaT.*/\1/')
 [ "${without:-0}" -gt 0 ] || fail "no command was computed without SPaT while it was gone"

@@ -39,7 +39,7 @@ applied=$(column "$work/failover.csv" commands_applied)
 [ "$applied" -gt 0 ] || fail "no command was applied"
 grep -q "falling back to idm" "$work/sim.log" || fail "the fallback was not reported"
 # The dead policy's participant is dropped when its DDS lease (5 s) runs out, mid-episode.
-grep -q "lost the policies" "$work/sim.log" || fail "the simulator did not notice the dead policy"
+grep -q "lost the policy service" "$work/sim.log" || fail "the simulator did not notice the dead policy"
 resumed_ms=$(grep "commands resumed" "$work/sim.log" | tail -1 | sed 's/.*wall_ms \([0-9]*\).*/\1/' || true)
 [ -n "$resumed_ms" ] || fail "commands never resumed after the restart"
 echo "missed $missed, applied $applied; commands resumed $((resumed_ms - restart_ms)) ms after the restart"
@@ -93,7 +93,7 @@ wait "$sim_pid" || fail "the simulator did not finish the episode without SPaT"
 kill "${pids[@]}" 2>/dev/null || true; wait 2>/dev/null || true; pids=()
 grep -A100 "is stale" "$work/policy4.log" | grep -q "SPaT of intersection .* is back" ||
   fail "the policy did not report the SPaT's return after the restart"
-grep -A100 "lost the SPaT service" "$work/policy4.log" | grep -q "the SPaT service matched" ||
+grep -A100 "lost the SPaT service" "$work/policy4.log" | grep -q "the SPaT service is up" ||
   fail "the policy did not report the restarted SPaT service"
 without=$(grep "eco-policy: sent" "$work/policy4.log" | sed 's/.* \([0-9]*\) without SPaT.*/\1/')
 [ "${without:-0}" -gt 0 ] || fail "no command was computed without SPaT while it was gone"

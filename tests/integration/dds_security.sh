@@ -111,7 +111,7 @@ probe_run open "" "eco-emission-monitor:open" listen --seconds 600; p_open=$last
 probe_run genuine "$ks" "eco-emission-monitor:genuine" listen --seconds 600; p_genuine=$last_pid
 # The policy waits for each tick's SPaT without a bound: it must have authenticated the SPaT
 # service before the first tick, or the test would hang instead of failing.
-wait_for "$work/policy2.log" "the SPaT service matched" 120 || fail "the policy never matched the SPaT service"
+wait_for "$work/policy2.log" "the SPaT service is up" 120 || fail "the policy never matched the SPaT service"
 run_simulator sim2 "$work/secure2.csv" --deadline-ms 60000 --realtime 40 || fail "the secure simulator failed"
 kill -TERM "$p_foreign" "$p_open" "$p_genuine"
 wait "$p_foreign" "$p_open" "$p_genuine" || fail "a probe failed"
@@ -146,7 +146,7 @@ start_policy policy3 --spat-wait-ms 600000
 start_policy follower3 --method mrtl --policy "$src/configs/policies/mrtl-p20/policy.eco" --follow-run rogue-run --vehicle no-such-av
 probe_run forged_spat "$work/forged" "eco-emission-monitor:rogue" spat --target "$tls" --seconds 600; p_spat=$last_pid
 probe_run forged_weights "$work/forged" "eco-emission-monitor:rogue" weights --target rogue-run --seconds 600; p_weights=$last_pid
-wait_for "$work/policy3.log" "the SPaT service matched" 120 || fail "the policy never matched the SPaT service"
+wait_for "$work/policy3.log" "the SPaT service is up" 120 || fail "the policy never matched the SPaT service"
 sleep 1
 run_simulator sim3 "$work/secure3.csv" --deadline-ms 60000 --realtime 40 --policies 2 || fail "the secure simulator failed"
 kill -TERM "$p_spat" "$p_weights"

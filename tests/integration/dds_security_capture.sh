@@ -47,7 +47,7 @@ capture() {  # mode pcap: one episode, services over UDP only, captured on lo
   grep -q "Capturing on" "$work/tshark-$mode.log" || fail "tshark did not start capturing"
   start_spat "spat-$mode" --profiles "$udp"
   start_policy "policy-$mode" --profiles "$udp" --spat-wait-ms 600000
-  wait_for "$work/policy-$mode.log" "the SPaT service matched" 120 || fail "the $mode policy never matched the SPaT service"
+  wait_for "$work/policy-$mode.log" "the SPaT service is up" 120 || fail "the $mode policy never matched the SPaT service"
   run_simulator "sim-$mode" "$work/$mode.csv" --profiles "$udp" --deadline-ms 60000 || fail "the $mode simulator failed"
   stop_services
   sleep 0.5
