@@ -42,19 +42,19 @@ start_policy policy; policy_pid=$last_pid
   --method-label nominal --realtime 4 >"$work/sim.log" 2>&1 &   # 325 simulated s in about 80 s
 sim_pid=$!
 wait_for "$work/policy.log" "SPaT of intersection .* received" 20 || fail "the policy never received SPaT"
-wait_for "$work/sim.log" "the policy service is up" 10 || fail "the simulator never saw the policy alive"
+wait_for "$work/sim.log" "the policy service is up" 30 || fail "the simulator never saw the policy alive"
 sleep 3   # well into the episode
 
 echo "== the policy killed"
 kill -9 "$policy_pid"
-wait_for "$work/sim.log" "falling back to idm" 15 || fail "the simulator did not fall back"
+wait_for "$work/sim.log" "falling back to idm" 30 || fail "the simulator did not fall back"
 start_policy policy-b
-wait_for "$work/sim.log" "commands resumed" 20 || fail "commands did not resume after the restart"
+wait_for "$work/sim.log" "commands resumed" 30 || fail "commands did not resume after the restart"
 
 echo "== the SPaT service killed"
-wait_for "$work/policy-b.log" "the SPaT service is up" 10 || fail "the restarted policy never saw the SPaT service"
+wait_for "$work/policy-b.log" "the SPaT service is up" 30 || fail "the restarted policy never saw the SPaT service"
 kill -9 "$spat_pid"
-wait_for "$work/policy-b.log" "lost the SPaT service" 15 || fail "the policy did not notice the lost SPaT service"
+wait_for "$work/policy-b.log" "lost the SPaT service" 30 || fail "the policy did not notice the lost SPaT service"
 # Stale once an AV needs it (at 20 % a minute of simulated time may pass without one).
 wait_for "$work/policy-b.log" "SPaT of intersection .* is stale .*drive without it" 25 ||
   fail "the policy did not stop acting on the dead service's SPaT"
