@@ -48,16 +48,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <!-- A writer whose service stops (killed, or its main loop hung) is not alive for its
-             readers after 2 s, before its participant's 5 s lease drops it: how the policy and
-             the simulator notice a lost SPaT service, simulator or policy. Manual: each service
-             asserts it from its main loop; Fast DDS 2.9's AUTOMATIC kind lets any live writer
-             of the reader's participant's peers keep a dead one alive (Fast-DDS issue 4373). -->
-        <liveliness>
-          <kind>MANUAL_BY_TOPIC</kind>
-          <lease_duration><sec>2</sec></lease_duration>
-          <announcement_period><nanosec>500000000</nanosec></announcement_period>
-        </liveliness>
       </qos>
     </data_writer>
     <!-- eco/v2x/spat: keep-last like a broadcast (newest wins), but reliable: a lost SPaT makes
@@ -80,16 +70,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <!-- A writer whose service stops (killed, or its main loop hung) is not alive for its
-             readers after 2 s, before its participant's 5 s lease drops it: how the policy and
-             the simulator notice a lost SPaT service, simulator or policy. Manual: each service
-             asserts it from its main loop; Fast DDS 2.9's AUTOMATIC kind lets any live writer
-             of the reader's participant's peers keep a dead one alive (Fast-DDS issue 4373). -->
-        <liveliness>
-          <kind>MANUAL_BY_TOPIC</kind>
-          <lease_duration><sec>2</sec></lease_duration>
-          <announcement_period><nanosec>500000000</nanosec></announcement_period>
-        </liveliness>
       </qos>
     </data_reader>
     <!-- eco/v2x/map: late joiners get the map -->
@@ -176,16 +156,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <!-- A writer whose service stops (killed, or its main loop hung) is not alive for its
-             readers after 2 s, before its participant's 5 s lease drops it: how the policy and
-             the simulator notice a lost SPaT service, simulator or policy. Manual: each service
-             asserts it from its main loop; Fast DDS 2.9's AUTOMATIC kind lets any live writer
-             of the reader's participant's peers keep a dead one alive (Fast-DDS issue 4373). -->
-        <liveliness>
-          <kind>MANUAL_BY_TOPIC</kind>
-          <lease_duration><sec>2</sec></lease_duration>
-          <announcement_period><nanosec>500000000</nanosec></announcement_period>
-        </liveliness>
       </qos>
     </data_writer>
     <!-- eco/v2x/perception: one frame per tick with every AV's perception, one instance per simulator -->
@@ -202,16 +172,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <!-- A writer whose service stops (killed, or its main loop hung) is not alive for its
-             readers after 2 s, before its participant's 5 s lease drops it: how the policy and
-             the simulator notice a lost SPaT service, simulator or policy. Manual: each service
-             asserts it from its main loop; Fast DDS 2.9's AUTOMATIC kind lets any live writer
-             of the reader's participant's peers keep a dead one alive (Fast-DDS issue 4373). -->
-        <liveliness>
-          <kind>MANUAL_BY_TOPIC</kind>
-          <lease_duration><sec>2</sec></lease_duration>
-          <announcement_period><nanosec>500000000</nanosec></announcement_period>
-        </liveliness>
       </qos>
     </data_reader>
     <!-- eco/control/command: one batch per policy process and tick, one instance per policy process
@@ -230,16 +190,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <!-- A writer whose service stops (killed, or its main loop hung) is not alive for its
-             readers after 2 s, before its participant's 5 s lease drops it: how the policy and
-             the simulator notice a lost SPaT service, simulator or policy. Manual: each service
-             asserts it from its main loop; Fast DDS 2.9's AUTOMATIC kind lets any live writer
-             of the reader's participant's peers keep a dead one alive (Fast-DDS issue 4373). -->
-        <liveliness>
-          <kind>MANUAL_BY_TOPIC</kind>
-          <lease_duration><sec>2</sec></lease_duration>
-          <announcement_period><nanosec>500000000</nanosec></announcement_period>
-        </liveliness>
       </qos>
     </data_writer>
     <!-- eco/control/command: one batch per policy process and tick, one instance per policy process
@@ -258,16 +208,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <!-- A writer whose service stops (killed, or its main loop hung) is not alive for its
-             readers after 2 s, before its participant's 5 s lease drops it: how the policy and
-             the simulator notice a lost SPaT service, simulator or policy. Manual: each service
-             asserts it from its main loop; Fast DDS 2.9's AUTOMATIC kind lets any live writer
-             of the reader's participant's peers keep a dead one alive (Fast-DDS issue 4373). -->
-        <liveliness>
-          <kind>MANUAL_BY_TOPIC</kind>
-          <lease_duration><sec>2</sec></lease_duration>
-          <announcement_period><nanosec>500000000</nanosec></announcement_period>
-        </liveliness>
       </qos>
     </data_reader>
     <!-- eco/sim/clock: closes each tick -->

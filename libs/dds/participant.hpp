@@ -64,15 +64,6 @@ class Writer {
   Writer& operator=(const Writer&) = delete;
 
   bool write(const T& sample) { return writer_->write(const_cast<T*>(&sample)); }
-  // Tells the readers that this service runs, at most every 250 ms, for the topics whose
-  // liveliness is MANUAL_BY_TOPIC (configs/dds/*.xml; a write tells them too). Called from a
-  // service's main loop, so that a hung loop shows as a lost writer, not only a dead process.
-  void assert_alive() {
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_asserted_ < std::chrono::milliseconds(250)) return;
-    writer_->assert_liveliness();
-    last_asserted_ = now;
-  }
   std::size_t matched() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
     writer_->get_publication_matched_status(status);
@@ -82,7 +73,6 @@ class Writer {
  private:
   Participant& participant_;
   eprosima::fastdds::dds::DataWriter* writer_;
-  std::chrono::steady_clock::time_point last_asserted_{};
 };
 
 template <typename T, typename PubSubType>
@@ -122,12 +112,6 @@ class Reader {
     eprosima::fastdds::dds::SubscriptionMatchedStatus status;
     reader_->get_subscription_matched_status(status);
     return static_cast<std::size_t>(status.current_count);
-  }
-  // Matched writers whose liveliness (the profile's lease) has not lapsed.
-  std::size_t alive() const {
-    eprosima::fastdds::dds::LivelinessChangedStatus status;
-    reader_->get_liveliness_changed_status(status);
-    return static_cast<std::size_t>(status.alive_count);
   }
 
  private:

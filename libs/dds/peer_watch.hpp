@@ -1,8 +1,7 @@
 #pragma once
-// Says in the log when a peer a service depends on comes up or goes, from a count of the
-// endpoint that talks to it: the alive writers of a reader (a writer whose process stops is not
-// alive after its liveliness lease, 2 s) or the matched readers of a writer (unmatched when
-// their participant's lease, 5 s, runs out); configs/dds/*.xml sets both bounds.
+// Says in the log when a peer a service depends on appears or goes, from the match count of the
+// endpoint that talks to it. DDS unmatches the endpoints of a participant that stops announcing
+// itself within its lease duration (configs/dds/*.xml), so a dead peer shows within that bound.
 #include <cstddef>
 #include <string>
 
@@ -12,7 +11,7 @@ class PeerWatch {
  public:
   // `service` names the one who logs ("eco-policy"), `peer` the one watched ("the SPaT service").
   PeerWatch(std::string service, std::string peer);
-  // The endpoint's current count; logs when it changed.
+  // The endpoint's current match count; logs when it changed.
   void update(std::size_t matched);
   std::size_t matched() const { return matched_; }
 

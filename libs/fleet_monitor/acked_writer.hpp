@@ -17,7 +17,8 @@ class AckedWriter {
   AckedWriter(dds::Participant& participant, const std::string& topic)
       : participant_(participant),
         writer_(participant.publisher()->create_datawriter(
-            participant.topic(topic, eprosima::fastdds::dds::TypeSupport(new dds::CheckedType<PubSubType>())),
+            participant.topic(
+                topic, eprosima::fastdds::dds::TypeSupport(new dds::CheckedType<PubSubType>())),
             writer_qos(participant, topic))) {
     if (writer_ == nullptr) throw dds::DdsError("cannot create a writer on " + topic);
   }

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <array>
 #include <iostream>
 #include <limits>
@@ -152,8 +151,7 @@ void PolicyNode::serve_tick(const eco_msgs::v2x::PerceptionFrame& frame) {
   while (!spat_complete()) {
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::nanoseconds(0)) break;
-    spat_.wait(std::min<std::chrono::nanoseconds>(left, std::chrono::milliseconds(100)));
-    commands_.assert_alive();  // waiting long for SPaT is not being dead
+    spat_.wait(left);
     absorb_spat();
   }
   eco_msgs::control::CommandBatch batch;
@@ -225,9 +223,8 @@ void PolicyNode::run(const std::filesystem::path& health_file) {
   service::HealthFile health(health_file);
   while (!service::stop_requested()) {
     health.beat();
-    commands_.assert_alive();
-    simulators_.update(perception_.alive());
-    spat_services_.update(spat_.alive());
+    simulators_.update(perception_.matched());
+    spat_services_.update(spat_.matched());
     if (!perception_.wait(std::chrono::milliseconds(200))) {
       absorb_spat();
       continue;

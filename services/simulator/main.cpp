@@ -112,7 +112,6 @@ int run(const Request& r) {
   announce(eco_msgs::sim::EPISODE_STARTED, "");
   spec.on_step = [&] {
     health.beat("running");
-    lockstep.assert_alive();
     return !eco::service::stop_requested();
   };
   const auto result = runner.run(spec, &lockstep);

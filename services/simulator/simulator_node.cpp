@@ -75,7 +75,6 @@ void DdsLockstep::wait_for_policy() {
            signals_.matched() >= (expected > 0 ? 1u : 0u);
   };
   while (!ready() && std::chrono::steady_clock::now() < until) {
-    perception_.assert_alive();
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   if (!ready()) {
@@ -201,7 +200,6 @@ std::map<std::string, eco_msgs::control::ActuationCommand> DdsLockstep::collect_
     }
     const auto left = deadline - std::chrono::steady_clock::now();
     if (waiting.empty() || left <= std::chrono::nanoseconds(0)) break;
-    perception_.assert_alive();  // a long deadline must not make the policies think it died
     commands_.wait(std::min<std::chrono::nanoseconds>(left, std::chrono::milliseconds(5)));
   }
   return valid;
@@ -232,8 +230,7 @@ void DdsLockstep::before_step(double /*time_s*/) {
     lights_loaded_ = true;
     publish_maps();
   }
-  perception_.assert_alive();
-  policies_.update(commands_.alive());
+  policies_.update(commands_.matched());
   spat_service_.update(signals_.matched());
   const double now = libsumo::Simulation::getTime();
   std::vector<sumo::LocalPerception> avs;

@@ -55,9 +55,6 @@ class DdsLockstep final : public sumo::AvController {
   DdsLockstep(const SimulatorConfig& config, dds::Participant& participant, std::string episode_id);
   void before_step(double time_s) override;
   void after_step() override;
-  // Keeps the perception writer alive for the policies while no tick is served (SUMO loading,
-  // the warm-up).
-  void assert_alive() { perception_.assert_alive(); }
   long limited_commands() const override { return fleet_.limited_commands(); }
   const LockstepCounts& counts() const { return counts_; }
   void wait_for_policy();

@@ -34,7 +34,6 @@ void SpatNode::run(const std::filesystem::path& health_file) {
   service::HealthFile health(health_file);
   while (!service::stop_requested()) {
     health.beat();
-    spat_.assert_alive();
     if (!states_.wait(std::chrono::milliseconds(200))) continue;
     for (const auto& message : states_.take()) {
       spat::ControllerState state;

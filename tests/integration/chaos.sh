@@ -46,10 +46,14 @@ wait_for "$work/sim.log" "the policy service is up" 30 || fail "the simulator ne
 sleep 3   # well into the episode
 
 echo "== the policy killed"
+# A late first command may have made the simulator fall back and resume already: only what it
+# logs from now on counts.
+mark=$(lines_of "$work/sim.log")
 kill -9 "$policy_pid"
-wait_for "$work/sim.log" "falling back to idm" 30 || fail "the simulator did not fall back"
+wait_for "$work/sim.log" "falling back to idm" 30 "$mark" || fail "the simulator did not fall back"
 start_policy policy-b
-wait_for "$work/sim.log" "commands resumed" 30 || fail "commands did not resume after the restart"
+wait_for "$work/sim.log" "commands resumed" 30 "$mark" || fail "commands did not resume after the restart"
+wait_for "$work/sim.log" "lost the policy service" 30 "$mark" || fail "the simulator did not log the lost policy"
 
 echo "== the SPaT service killed"
 wait_for "$work/policy-b.log" "the SPaT service is up" 30 || fail "the restarted policy never saw the SPaT service"
@@ -62,7 +66,11 @@ start_spat spat-b
 wait_for "$work/policy-b.log" "SPaT of intersection .* is back" 25 || fail "SPaT did not come back"
 
 echo "== the emission monitor killed"
-trips >"$work/before.txt"
+for _ in $(seq 300); do   # until the monitor has recorded a trip, or the check would prove nothing
+  trips >"$work/before.txt"
+  [ -s "$work/before.txt" ] && break
+  sleep 0.1
+done
 [ -s "$work/before.txt" ] || fail "the monitor had recorded no trip before its death: the check proves nothing"
 kill -9 "$monitor_pid"
 sleep 1
@@ -76,7 +84,6 @@ collisions=$(column "$work/chaos.csv" collisions)
 [ "$missed" -gt 0 ] || fail "no command was missed while the policy was dead"
 [ "$collisions" -le "$baseline_collisions" ] ||
   fail "$collisions collisions, the undisturbed run had $baseline_collisions"
-grep -q "lost the policy service" "$work/sim.log" || fail "the simulator did not log the lost policy"
 grep -q "lost the SPaT service" "$work/sim.log" || fail "the simulator did not log the lost SPaT service"
 without=$(grep "eco-policy: sent" "$work/policy-b.log" | sed 's/.* \([0-9]*\) without SPaT.*/\1/')
 [ "${without:-0}" -gt 0 ] || fail "no command was computed without SPaT while it was gone"

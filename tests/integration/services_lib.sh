@@ -19,11 +19,15 @@ catalog="$work/suite/catalog.csv"
 column() {  # file name -> value of that column in the first row
   python3 -c "import csv,sys; print(next(csv.DictReader(open(sys.argv[1])))[sys.argv[2]])" "$1" "$2"
 }
-wait_for() {  # file pattern seconds: wait until the file has a line matching the pattern
-  local i
-  for ((i = 0; i < $3 * 10; i++)); do grep -q "$2" "$1" 2>/dev/null && return 0; sleep 0.1; done
+wait_for() {  # file pattern seconds [after]: wait until the file has a line matching the
+  local i         # pattern (past its first `after` lines: see lines_of)
+  for ((i = 0; i < $3 * 10; i++)); do
+    tail -n +"$((${4:-0} + 1))" "$1" 2>/dev/null | grep -q "$2" && return 0
+    sleep 0.1
+  done
   return 1
 }
+lines_of() { wc -l <"$1"; }  # file -> its line count now, for wait_for's `after`
 start_spat() {  # log extra-args...; the SPaT service's pid in last_pid
   local log="$1"; shift
   "$svc/spat/eco-spat" --config "$src/configs/services/spat.yaml" --domain "$domain" "$@" >>"$work/$log.log" 2>&1 &
