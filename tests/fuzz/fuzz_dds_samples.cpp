@@ -27,6 +27,17 @@ void refused(const eco::v2x::Rejection& why) {
   if (why && why->empty()) finding("a refusal without a reason");
 }
 
+// A handler that refuses by throwing: any exception but `Refusal` escapes, as it would in the
+// service, and a refusal must give its reason.
+template <typename Refusal = std::exception, typename Handler>
+void handled(Handler&& handler) {
+  try {
+    handler();
+  } catch (const Refusal& e) {
+    if (std::string_view(e.what()).empty()) finding("a refusal without a reason");
+  }
+}
+
 void handle(SampleKind kind, const std::uint8_t* data, std::size_t size) {
   using namespace eco_msgs;
   namespace fz = eco::fuzz;
@@ -74,34 +85,24 @@ void handle(SampleKind kind, const std::uint8_t* data, std::size_t size) {
     case SampleKind::kPolicyWeights: {
       training::PolicyWeights m;
       if (!fz::deserialize<training::PolicyWeightsPubSubType>(data, size, m)) break;
-      try {
-        const auto& bytes = m.policy_file();
+      const auto& bytes = m.policy_file();
+      handled([&] {
         eco::learn::decode_policy(
             std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), "weights");
-      } catch (const std::exception& e) {
-        if (std::string_view(e.what()).empty()) finding("a refusal without a reason");
-      }
+      });
       break;
     }
     case SampleKind::kRolloutTask: {
       training::RolloutTask m;
       if (!fz::deserialize<training::RolloutTaskPubSubType>(data, size, m)) break;
-      try {
-        eco::training::task_from_message(m);
-      } catch (const std::exception& e) {
-        if (std::string_view(e.what()).empty()) finding("a refusal without a reason");
-      }
+      handled([&] { eco::training::task_from_message(m); });
       break;
     }
     case SampleKind::kRolloutChunk: {
       training::RolloutChunk m;
       if (!fz::deserialize<training::RolloutChunkPubSubType>(data, size, m)) break;
       eco::training::ChunkAssembler assembler(m.run_id());
-      try {
-        assembler.add(m, m.version());
-      } catch (const eco::training::WireError& e) {
-        if (std::string_view(e.what()).empty()) finding("a refusal without a reason");
-      }
+      handled<eco::training::WireError>([&] { assembler.add(m, m.version()); });
       break;
     }
     case SampleKind::kCount:
