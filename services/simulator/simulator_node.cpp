@@ -114,9 +114,6 @@ void DdsLockstep::publish_maps() {
   }
 }
 
-// The perception frame opens the tick for the policies, so it goes first (after the signal
-// states, if not out yet): the vehicle states, for the monitor only, are written while the
-// policies decide. The clock closes the tick for the monitor.
 // The signal states of the coming tick, from which eco-spat computes its SPaT.
 void DdsLockstep::publish_signals() {
   if (signals_sent_ == tick_) return;
@@ -134,6 +131,9 @@ void DdsLockstep::after_step() {
   publish_signals();
 }
 
+// The perception frame opens the tick for the policies, so it goes first (after the signal
+// states, if not out yet): the vehicle states, for the monitor only, are written while the
+// policies decide. The clock closes the tick for the monitor.
 void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, double now) {
   using libsumo::Vehicle;
   publish_signals();
