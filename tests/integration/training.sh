@@ -19,7 +19,10 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
   --out "$work/suite" --jobs 2 --quiet >/dev/null
 cp "$src/tests/integration/data/training-tiny.yaml" "$work/tiny.yaml"
 sed -i "s|\.\./\.\./\.\./|$src/|" "$work/tiny.yaml"
-sed -i 's/^iterations: 3/iterations: 4/' "$work/tiny.yaml"
+# Enough iterations that the run in case 2 is still going when a checkpoint from the second on is
+# seen: a tiny iteration takes only a tenth of a second on a fast machine.
+iterations=10
+sed -i "s/^iterations: 3/iterations: $iterations/" "$work/tiny.yaml"
 # `exec` so that `run ... &` leaves $! the trainer itself, not a subshell around it.
 run() { exec "$trainer" --config "$work/tiny.yaml" --catalog "$work/suite/catalog.csv" --domain "$domain" "$@"; }
 run_with() { exec "$trainer" --catalog "$work/suite/catalog.csv" --domain "$domain" "$@"; }
@@ -28,9 +31,11 @@ echo "== 1. uninterrupted run"
 (run --out "$work/a") > "$work/a.log" 2>&1 || { cat "$work/a.log"; fail "training run failed"; }
 cat "$work/a.log"
 [ -s "$work/a/policy.eco" ] || fail "no policy file"
-[ "$(grep -c '^iter ' "$work/a.log")" -eq 4 ] || fail "expected 4 progress lines"
-[ "$(wc -l < "$work/a/training_log.csv")" -eq 5 ] || fail "expected a header and 4 CSV rows"
-[ "$(cat "$work/a/checkpoints/latest")" = "iter-000004" ] || fail "latest checkpoint is not 4"
+[ "$(grep -c '^iter ' "$work/a.log")" -eq "$iterations" ] || fail "expected $iterations progress lines"
+[ "$(wc -l < "$work/a/training_log.csv")" -eq $((iterations + 1)) ] ||
+  fail "expected a header and $iterations CSV rows"
+[ "$(cat "$work/a/checkpoints/latest")" = "$(printf 'iter-%06d' "$iterations")" ] ||
+  fail "latest checkpoint is not $iterations"
 
 echo "== 1b. the trained policy drives the same in process and through eco-policy over DDS"
 short="$src/tests/integration/data/short.yaml"
@@ -53,23 +58,29 @@ if "$build/services/eval/eco-eval" --catalog "$work/suite/catalog.csv" --method 
 fi
 grep -q 'holds a mrtl policy' "$work/x.log" || { cat "$work/x.log"; fail "unclear refusal"; }
 
-echo "== 2. trainer killed -9 after its second checkpoint, then resumed"
+echo "== 2. trainer killed -9 after its second checkpoint or later, then resumed"
 run --out "$work/b" > "$work/b1.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do
-  [ "$(cat "$work/b/checkpoints/latest" 2>/dev/null)" = "iter-000002" ] && break
-  sleep 0.05
+# Any checkpoint from the second on: a poll may step over one.
+checkpoint=0
+for _ in $(seq 1 1500); do
+  latest="$(cat "$work/b/checkpoints/latest" 2>/dev/null || true)"
+  [[ "$latest" =~ ^iter-([0-9]+)$ ]] && checkpoint=$((10#${BASH_REMATCH[1]}))
+  [ "$checkpoint" -ge 2 ] && break
+  sleep 0.02
 done
-kill -9 "$pid"
+[ "$checkpoint" -ge 2 ] || { cat "$work/b1.log"; fail "no second checkpoint within 30 s"; }
+kill -9 "$pid" 2>/dev/null || fail "the run finished before it could be killed"
 wait "$pid" 2>/dev/null || true
 [ -f "$work/b/policy.eco" ] && fail "the killed run finished before it was killed"
-grep -q '^iter    0/4' "$work/b1.log" || fail "the killed run did not train"
+grep -q "^iter    0/$iterations" "$work/b1.log" || fail "the killed run did not train"
 (run --out "$work/b" --resume) > "$work/b2.log" 2>&1 || { cat "$work/b2.log"; fail "resume failed"; }
 cat "$work/b2.log"
 grep -q 'resumed tiny from' "$work/b2.log" || fail "did not resume from the checkpoint"
-grep -q '^iter    0/4' "$work/b2.log" && fail "the resumed run repeated iteration 0"
+grep -q "^iter    0/$iterations" "$work/b2.log" && fail "the resumed run repeated iteration 0"
 cmp "$work/a/policy.eco" "$work/b/policy.eco" || fail "resumed policy differs from the uninterrupted one"
-[ "$(wc -l < "$work/b/training_log.csv")" -eq 5 ] || fail "resumed CSV does not read as one run"
+[ "$(wc -l < "$work/b/training_log.csv")" -eq $((iterations + 1)) ] ||
+  fail "resumed CSV does not read as one run"
 
 echo "== 3. a rollout worker killed -9 mid-run"
 run --out "$work/c" > "$work/c.log" 2>&1 &
