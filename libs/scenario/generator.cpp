@@ -27,7 +27,8 @@ struct FileContent {
   std::string text;
 };
 
-std::string fingerprint(const std::vector<FileContent>& files) {
+std::string fingerprint(const std::vector<FileContent>& files,
+                        const std::vector<std::string>& netconvert) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
   const auto mix = [&h](const std::string& s) {
     for (unsigned char c : s) {
@@ -38,6 +39,7 @@ std::string fingerprint(const std::vector<FileContent>& files) {
     h *= 0x100000001b3ULL;
   };
   mix(kGeneratorVersion);
+  for (const auto& word : netconvert) mix(word);
   for (const auto& f : files) {
     mix(f.relative.string());
     mix(f.text);
@@ -79,6 +81,22 @@ void run_checked(const std::vector<std::string>& argv, const fs::path& cwd,
   }
 }
 
+// The netconvert run that turns the plain XML into the network. Its options are part of each
+// approach's stamp: changing one rebuilds the networks it shapes.
+std::vector<std::string> netconvert_command() {
+  return {"netconvert", "--node-files", "approach.nod.xml", "--edge-files", "approach.edg.xml",
+          "--connection-files", "approach.con.xml", "--tllogic-files", "approach.tll.xml",
+          "--output-file", "net.raw.xml", "--no-turnarounds", "true",
+          "--offset.disable-normalization", "true", "--xml-validation", "never",
+          // A left-turner waits inside the junction where a car this wide passing on the
+          // opposing lane just clears it; at SUMO's 1.8 m, the passenger car's own width, the
+          // corners touch and SUMO reports a junction collision.
+          "--internal-junctions.vehicle-width", "3.0",
+          // Corners of 6 m instead of 4 m: the junction grows enough that the two opposing
+          // protected lefts, which share the arrow, pass beside each other instead of crossing.
+          "--default.junctions.radius", "6", "--no-warnings", "true"};
+}
+
 struct ApproachResult {
   bool built = false;
   std::vector<ScenarioEntry> scenarios;
@@ -116,7 +134,7 @@ ApproachResult build_approach(const SuiteConfig& suite, const ApproachContext& c
     e.sumocfg_file = dir / tag / "scenario.sumocfg";
     result.scenarios.push_back(std::move(e));
   }
-  const std::string stamp = fingerprint(files);
+  const std::string stamp = fingerprint(files, netconvert_command());
   const fs::path stamp_file = dir / "stamp";
   if (fs::exists(stamp_file) && fs::exists(dir / "net.net.xml") &&
       read_text_file(stamp_file) == stamp + "\n") {
@@ -130,12 +148,7 @@ ApproachResult build_approach(const SuiteConfig& suite, const ApproachContext& c
       fs::create_directories((staging / f.relative).parent_path());
       std::ofstream(staging / f.relative, std::ios::binary) << f.text;
     }
-    run_checked({"netconvert", "--node-files", "approach.nod.xml", "--edge-files",
-                 "approach.edg.xml", "--connection-files", "approach.con.xml", "--tllogic-files",
-                 "approach.tll.xml", "--output-file", "net.raw.xml", "--no-turnarounds", "true",
-                 "--offset.disable-normalization", "true", "--xml-validation", "never",
-                 "--no-warnings", "true"},
-                staging, c.id + ": netconvert");
+    run_checked(netconvert_command(), staging, c.id + ": netconvert");
     write_file_atomically(staging / "net.net.xml",
                           strip_generated_header(read_text_file(staging / "net.raw.xml")));
     fs::remove(staging / "net.raw.xml");

@@ -1,7 +1,8 @@
 #pragma once
 // The signalized intersection of one approach, as SUMO plain XML: a four-leg junction whose
 // west leg is the studied approach, an opposing east leg that mirrors it (so that unprotected
-// left turns have traffic to yield to), and two one-lane side streets that use the approach's red.
+// left turns have traffic to yield to), and two one-lane side streets (right and straight only)
+// that use the approach's red.
 // The fixed-time program gives the studied through movement exactly green_s, yellow_s and red_s.
 #include <string>
 #include <vector>
@@ -23,11 +24,12 @@ struct Leg {
   std::string out_edge;   // away from it
   int through_lanes = 1;  // lanes that carry straight traffic
   LeftTurn left_turn = LeftTurn::unprotected;
+  bool left_lane = false;  // left turns have a lane of their own (else they share the leftmost)
   double length_m = 0.0;
   double speed_limit_m_s = 0.0;
   double inflow_veh_h = 0.0;  // per through lane
   bool arterial = false;      // W and E: served in the approach's green
-  int lanes() const { return through_lanes + (left_turn == LeftTurn::protected_ ? 1 : 0); }
+  int lanes() const { return through_lanes + (left_lane ? 1 : 0); }
 };
 
 // One signal-controlled connection, in the order of the program's state string.

@@ -208,6 +208,35 @@ TEST(Intersection, LeftTurnTreatmentShapesTheApproach) {
   }
 }
 
+// Side streets only carry the approach's red: no left turns, whose permissive waits inside the
+// junction were what SUMO reported as junction collisions.
+TEST(Intersection, SideStreetsTurnRightOrGoStraight) {
+  SuiteConfig s = load_suite(kPaperSuite);
+  ApproachContext c;
+  c.lanes = 2;
+  c.green_s = 27;
+  c.red_s = 28;
+  c.lane_length_m = 200;
+  c.speed_limit_m_s = 12;
+  c.inflow_veh_h = 800;
+  for (LeftTurn lt : {LeftTurn::none, LeftTurn::unprotected, LeftTurn::protected_}) {
+    c.left_turn = lt;
+    const Intersection x = design_intersection(c, s);
+    int side_links = 0;
+    for (const auto& l : x.links) {
+      if (l.leg != "N" && l.leg != "S") continue;
+      ++side_links;
+      EXPECT_NE(l.movement, Movement::left) << l.leg << " " << to_string(lt);
+    }
+    EXPECT_EQ(side_links, 4) << to_string(lt);  // right and straight from each
+    for (const auto& leg : x.legs) {
+      if (!leg.arterial) {
+        EXPECT_EQ(leg.lanes(), 1) << leg.name;
+      }
+    }
+  }
+}
+
 struct Vehicle {
   std::string id, type, depart;
 };
