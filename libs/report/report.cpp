@@ -11,6 +11,7 @@
 #include "common/process.hpp"
 #include "report/comparison.hpp"
 #include "report/noise_sweep.hpp"
+#include "report/safety.hpp"
 #include "report/table1.hpp"
 
 namespace eco::report {
@@ -73,6 +74,17 @@ std::vector<MethodResults> pair_suite(const Suite& s) {
     out.push_back(std::move(r));
   }
   return out;
+}
+
+// IDM first, then the methods in Table 1's order.
+std::vector<SafetyRow> suite_safety(const Suite& s) {
+  std::vector<LabelledResults> files;
+  if (s.idm) files.push_back({"IDM", &*s.idm});
+  for (const auto& m : table1_methods()) {
+    const auto it = s.methods.find(m.method);
+    if (it != s.methods.end()) files.push_back({m.label, &it->second});
+  }
+  return safety_rows(s.name, files);
 }
 
 PairFilter split_is(const std::string& split) {
@@ -200,6 +212,12 @@ void write_report(const ReportOptions& o, std::ostream& log) {
   write_file_atomically(o.out_dir / "table1.csv", csv);
   write_file_atomically(o.out_dir / "table1.md", table1_markdown(all));
 
+  const auto main_safety = suite_safety(main);
+  const auto wide_safety = suite_safety(wide);
+  auto all_safety = main_safety;
+  all_safety.insert(all_safety.end(), wide_safety.begin(), wide_safety.end());
+  write_file_atomically(o.out_dir / "safety.csv", safety_csv(all_safety));
+
   log << "eco-report: performance profiles\n";
   write_file_atomically(o.out_dir / "profiles.csv", profiles_csv(main_pairs));
 
@@ -264,6 +282,14 @@ void write_report(const ReportOptions& o, std::ostream& log) {
           (wide.idm ? table1_markdown(wider, details)
                     : "not evaluated — " + wide.idm_missing + ".\n") +
           "\n";
+    md +=
+        "### Safety\n\nSummed over every episode, as SUMO counts them: vehicles involved in "
+        "collisions (junctions included), braking harder than the evaluation's "
+        "`emergency_decel_m_s2`, red-light violations; and AV commands that the AVs' safety "
+        "layer limited. The paper's suite:\n\n" +
+        safety_markdown(main_safety) +
+        (wide.idm ? "\nOut-of-range set:\n\n" + safety_markdown(wide_safety) : std::string()) +
+        "\n";
     md +=
         "### Second emission model: SUMO's HBEFA3 CO2\n\n" + table1_markdown(hbefa, details) + "\n";
     md +=

@@ -29,6 +29,10 @@ const std::vector<std::string>& required_columns() {
                                     "mean_speed_m_s",
                                     "throughput_veh_h",
                                     "vehicles_counted",
+                                    "collisions",
+                                    "emergency_brakes",
+                                    "red_light_violations",
+                                    "limited_commands",
                                     "wall_s"};
     out.insert(out.end(), context_columns().begin(), context_columns().end());
     return out;
@@ -73,6 +77,18 @@ ResultsFile read_results(const std::filesystem::path& file) {
     r.sumo_co2_g_per_veh = per_vehicle("sumo_co2_g_per_veh");
     r.mean_speed_m_s = per_vehicle("mean_speed_m_s");
     r.throughput_veh_h = t.number(i, "throughput_veh_h");
+    const auto count = [&](const char* column) {
+      const double x = t.number(i, column);
+      if (!(x >= 0.0) || x != std::floor(x)) {
+        throw std::runtime_error(line + ": column " + column + " holds " + t.cell(i, column) +
+                                 ", not a count");
+      }
+      return static_cast<long>(x);
+    };
+    r.collisions = count("collisions");
+    r.emergency_brakes = count("emergency_brakes");
+    r.red_light_violations = count("red_light_violations");
+    r.limited_commands = count("limited_commands");
     r.wall_s = t.number(i, "wall_s");
     if (!seen.insert({r.scenario_id, r.seed}).second) {
       throw std::runtime_error(line + ": scenario " + r.scenario_id + " seed " +

@@ -24,6 +24,10 @@ struct ResultRow {
   double mean_speed_m_s = 0.0;
   double throughput_veh_h = 0.0;
   long vehicles_counted = 0;
+  long collisions = 0;  // safety counts of the episode (eco-eval's columns of the same names)
+  long emergency_brakes = 0;
+  long red_light_violations = 0;
+  long limited_commands = 0;
   double wall_s = 0.0;
 };
 

@@ -8,6 +8,7 @@
 
 #include "report/comparison.hpp"
 #include "report/results_file.hpp"
+#include "report/safety.hpp"
 #include "report/statistics.hpp"
 #include "report/table1.hpp"
 
@@ -20,12 +21,14 @@ struct Row {
   std::string id;
   double penetration, co2, speed, throughput;
   std::string split = "train";
+  long collisions = 0, emergency_brakes = 0, red_light_violations = 0, limited_commands = 0;
 };
 
 const char* kHeader =
     "scenario_id,approach_id,method,penetration,seed,split,lane_length_m,inflow_veh_h,"
     "speed_limit_m_s,lanes,green_s,red_s,left_turn,co2_g_per_veh,sumo_co2_g_per_veh,"
-    "mean_speed_m_s,throughput_veh_h,vehicles_counted,wall_s\n";
+    "mean_speed_m_s,throughput_veh_h,vehicles_counted,collisions,emergency_brakes,"
+    "red_light_violations,limited_commands,wall_s\n";
 
 // Per process, as ctest runs the cases in parallel, each in its own process; removed at exit.
 const fs::path& scratch_dir() {
@@ -51,7 +54,8 @@ fs::path write_results(const std::string& name, const std::string& method,
     // HBEFA CO2 is twice NeuralMOVES' here, so its changes are the same.
     out << r.id << "," << r.id.substr(0, 2) << "," << method << "," << r.penetration << ",0,"
         << r.split << ",100,700,12,1,25,25,none," << r.co2 << "," << 2 * r.co2 << "," << r.speed
-        << "," << r.throughput << ",50,0.5\n";
+        << "," << r.throughput << ",50," << r.collisions << "," << r.emergency_brakes << ","
+        << r.red_light_violations << "," << r.limited_commands << ",0.5\n";
   }
   return file;
 }
@@ -214,9 +218,38 @@ TEST(ReportInput, RefusesMismatchedScenarioSets) {
 TEST(ReportInput, RefusesTwoMethodsInOneFile) {
   const auto file = write_results("mixed.csv", "idm", kIdm);
   std::ofstream(file, std::ios::app)
-      << "s4,s4,nominal,0.2,0,train,100,700,12,1,25,25,none,1,2,3,4,50,0.5\n";
+      << "s4,s4,nominal,0.2,0,train,100,700,12,1,25,25,none,1,2,3,4,50,0,0,0,0,0.5\n";
   EXPECT_NE(error_of([&] { read_results(file); }).find("one method per results file"),
             std::string::npos);
+}
+
+TEST(ReportSafety, SumsTheCountsOfEveryEpisodePerPenetration) {
+  std::vector<Row> rows = {{"s1", 0.2, 100, 10, 1000, "train", 2, 5, 0, 7},
+                           {"s2", 0.2, 100, 10, 1000, "train", 0, 1, 1, 3},
+                           {"s3", 1.0, 100, 10, 1000, "train", 0, 0, 0, 0}};
+  const auto file = read_results(write_results("safety.csv", "mrtl", rows));
+  const auto table = safety_rows("paper", {{"MRTL", &file}});
+  ASSERT_EQ(table.size(), 2u);
+  EXPECT_EQ(table[0].penetration, 0.2);
+  EXPECT_EQ(table[0].episodes, 2u);
+  EXPECT_EQ(table[0].collisions, 2);
+  EXPECT_EQ(table[0].episodes_with_collisions, 1u);
+  EXPECT_EQ(table[0].emergency_brakes, 6);
+  EXPECT_EQ(table[0].red_light_violations, 1);
+  EXPECT_EQ(table[0].limited_commands, 10);
+  EXPECT_EQ(table[1].episodes, 1u);
+  EXPECT_EQ(table[1].collisions, 0);
+  const std::string md = safety_markdown(table);
+  EXPECT_NE(md.find("| MRTL | 20 % | 2 | 2 | 1 | 6 | 1 | 10 |"), std::string::npos) << md;
+  EXPECT_NE(safety_csv(table).find("paper,MRTL,1,1,0,0,0,0,0\n"), std::string::npos);
+}
+
+TEST(ReportInput, RefusesACountThatIsNoCount) {
+  std::vector<Row> rows = {{"s1", 0.2, 100, 10, 1000, "train", -1}};
+  const auto file = write_results("negative.csv", "idm", rows);
+  const std::string e = error_of([&] { read_results(file); });
+  EXPECT_NE(e.find("negative.csv:2: column collisions holds -1, not a count"), std::string::npos)
+      << e;
 }
 
 }  // namespace
