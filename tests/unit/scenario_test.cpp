@@ -164,15 +164,21 @@ TEST(Intersection, ProgramGivesTheStatedGreenAndRed) {
   }
 }
 
-TEST(Intersection, LeftTurnTreatmentShapesTheApproach) {
-  SuiteConfig s = load_suite(kPaperSuite);
+// An approach inside the paper's ranges; the left-turn treatment is the caller's.
+ApproachContext example_approach(int lanes) {
   ApproachContext c;
-  c.lanes = 1;
+  c.lanes = lanes;
   c.green_s = 25;
   c.red_s = 25;
   c.lane_length_m = 100;
   c.speed_limit_m_s = 10;
   c.inflow_veh_h = 700;
+  return c;
+}
+
+TEST(Intersection, LeftTurnTreatmentShapesTheApproach) {
+  SuiteConfig s = load_suite(kPaperSuite);
+  ApproachContext c = example_approach(1);
   const auto lefts_from_approach = [&](LeftTurn lt) {
     c.left_turn = lt;
     const Intersection x = design_intersection(c, s);
@@ -212,13 +218,7 @@ TEST(Intersection, LeftTurnTreatmentShapesTheApproach) {
 // junction were what SUMO reported as junction collisions.
 TEST(Intersection, SideStreetsTurnRightOrGoStraight) {
   SuiteConfig s = load_suite(kPaperSuite);
-  ApproachContext c;
-  c.lanes = 2;
-  c.green_s = 27;
-  c.red_s = 28;
-  c.lane_length_m = 200;
-  c.speed_limit_m_s = 12;
-  c.inflow_veh_h = 800;
+  ApproachContext c = example_approach(2);
   for (LeftTurn lt : {LeftTurn::none, LeftTurn::unprotected, LeftTurn::protected_}) {
     c.left_turn = lt;
     const Intersection x = design_intersection(c, s);
