@@ -283,10 +283,11 @@ void write_report(const ReportOptions& o, std::ostream& log) {
                     : "not evaluated — " + wide.idm_missing + ".\n") +
           "\n";
     md +=
-        "### Safety\n\nSummed over every episode, as SUMO counts them: vehicles involved in "
-        "collisions (junctions included), braking harder than the evaluation's "
-        "`emergency_decel_m_s2`, red-light violations; and AV commands that the AVs' safety "
-        "layer limited. The paper's suite:\n\n" +
+        "### Safety\n\nSummed over every episode, every vehicle in the network (humans "
+        "included): vehicles involved in collisions as SUMO counts them (junctions included), "
+        "braking manoeuvres harder than `safety.emergency_decel_m_s2` of the evaluation "
+        "config, red-light violations; and AV commands whose speed SUMO did not deliver as "
+        "commanded. The paper's suite:\n\n" +
         safety_markdown(main_safety) +
         (wide.idm ? "\nOut-of-range set:\n\n" + safety_markdown(wide_safety) : std::string()) +
         "\n";
