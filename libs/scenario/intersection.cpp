@@ -50,9 +50,10 @@ void add_links(Intersection& x, const Leg& leg) {
     add(Movement::straight, lane, g.straight, lane);
   // Left turns enter the leftmost lane of the receiving leg.
   const int left_target = left_leg.through_lanes - 1;
-  if (leg.left_turn != LeftTurn::none) {
-    add(Movement::left, leg.left_lane ? leg.through_lanes : leg.through_lanes - 1, g.left,
-        left_target);
+  if (leg.left_turn == LeftTurn::unprotected) {
+    add(Movement::left, leg.through_lanes - 1, g.left, left_target);
+  } else if (leg.left_turn == LeftTurn::protected_) {
+    add(Movement::left, leg.through_lanes, g.left, left_target);
   }
 }
 
@@ -88,7 +89,6 @@ Intersection design_intersection(const ApproachContext& c, const SuiteConfig& su
     leg.out_edge = std::string(name) + "_out";
     leg.through_lanes = c.lanes;
     leg.left_turn = c.left_turn;
-    leg.left_lane = c.left_turn == LeftTurn::protected_;
     leg.length_m = c.lane_length_m;
     leg.speed_limit_m_s = c.speed_limit_m_s;
     leg.inflow_veh_h = c.inflow_veh_h;

@@ -24,12 +24,11 @@ struct Leg {
   std::string out_edge;   // away from it
   int through_lanes = 1;  // lanes that carry straight traffic
   LeftTurn left_turn = LeftTurn::unprotected;
-  bool left_lane = false;  // left turns have a lane of their own (else they share the leftmost)
   double length_m = 0.0;
   double speed_limit_m_s = 0.0;
   double inflow_veh_h = 0.0;  // per through lane
   bool arterial = false;      // W and E: served in the approach's green
-  int lanes() const { return through_lanes + (left_lane ? 1 : 0); }
+  int lanes() const { return through_lanes + (left_turn == LeftTurn::protected_ ? 1 : 0); }
 };
 
 // One signal-controlled connection, in the order of the program's state string.
