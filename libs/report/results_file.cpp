@@ -79,7 +79,8 @@ ResultsFile read_results(const std::filesystem::path& file) {
     r.throughput_veh_h = t.number(i, "throughput_veh_h");
     const auto count = [&](const char* column) {
       const double x = t.number(i, column);
-      if (!(x >= 0.0) || x != std::floor(x)) {
+      // Bounded so that the cast below is defined; no episode counts anywhere near this.
+      if (!(x >= 0.0 && x <= 1e15) || x != std::floor(x)) {
         throw std::runtime_error(line + ": column " + column + " holds " + t.cell(i, column) +
                                  ", not a count");
       }

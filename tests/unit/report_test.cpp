@@ -250,6 +250,18 @@ TEST(ReportInput, RefusesACountThatIsNoCount) {
   const std::string e = error_of([&] { read_results(file); });
   EXPECT_NE(e.find("negative.csv:2: column collisions holds -1, not a count"), std::string::npos)
       << e;
+  rows[0].collisions = 0;
+  rows[0].limited_commands = 7;
+  const auto huge = write_results("huge.csv", "idm", rows);
+  std::string text;
+  {
+    std::ifstream in(huge);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  text.replace(text.find(",7,0.5"), 6, ",1e30,0.5");  // beyond any long: refused, never cast
+  std::ofstream(huge) << text;
+  EXPECT_NE(error_of([&] { read_results(huge); }).find("column limited_commands holds"),
+            std::string::npos);
 }
 
 }  // namespace
