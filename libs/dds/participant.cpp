@@ -1,5 +1,8 @@
 #include "dds/participant.hpp"
 
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
+#include <memory>
 #include <mutex>
 
 #include "dds/enclave_check.hpp"
@@ -14,9 +17,23 @@ namespace {
 // The factory keeps loaded profiles process-wide: load each file once.
 std::mutex g_profiles_mutex;
 std::map<std::string, bool> g_loaded_profiles;
+
+// Fast DDS logs to stdout from a thread of its own, where its lines cut into a service's output
+// (a report line split in two by a security error): its diagnostics go to stderr instead.
+void send_fast_dds_log_to_stderr() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    using eprosima::fastdds::dds::Log;
+    auto consumer = std::make_unique<eprosima::fastdds::dds::StdoutErrConsumer>();
+    consumer->stderr_threshold(Log::Kind::Info);
+    Log::ClearConsumers();
+    Log::RegisterConsumer(std::move(consumer));
+  });
+}
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& options) {
+  send_fast_dds_log_to_stderr();
   auto* factory = DomainParticipantFactory::get_instance();
   {
     std::lock_guard lock(g_profiles_mutex);

@@ -96,7 +96,7 @@ print(next(r['tls_id'] for r in csv.DictReader(open(sys.argv[1])) if r['scenario
 probe_run() {  # log keystore name action [args...]: the probe, in the background
   local log="$1" k="$2" name="$3" action="$4"; shift 4
   ECO_DDS_KEYSTORE="$k" "$probe" --name "$name" --profiles "$src/configs/dds/loopback.xml" --domain "$domain" \
-    --action "$action" "$@" >"$work/$log.log" 2>&1 &
+    --action "$action" "$@" >"$work/$log.log" 2>"$work/$log.stderr.log" &
   pids+=($!); last_pid=$!
 }
 probe_line() { grep '^probe:' "$work/$1.log" | tail -1; }
@@ -124,10 +124,20 @@ probe_line open | grep -q "heard 0 .* at most 0 writers" || fail "an unauthentic
 probe_line genuine | grep -Eq "heard [1-9][0-9]* " || fail "the genuine monitor heard nothing: the probe proves nothing"
 
 echo "== 3. a valid participant without the permission"
-probe_run deny_spat "$ks" "eco-emission-monitor:rogue" spat --target "$tls" --seconds 1; wait "$last_pid" && fail "the monitor's identity created a SPaT writer" || true
-probe_run deny_weights "$ks" "eco-emission-monitor:rogue" weights --target rogue-run --seconds 1; wait "$last_pid" && fail "the monitor's identity created a weights writer" || true
-grep -q "probe: writer eco/v2x/spat refused" "$work/deny_spat.log" || fail "no refusal of the SPaT writer"
-grep -q "probe: writer eco/train/weights refused" "$work/deny_weights.log" || fail "no refusal of the weights writer"
+expect_refusal() {  # log topic action [args...]: the monitor's identity may not write the topic
+  local log="$1" topic="$2"; shift 2
+  probe_run "$log" "$ks" "eco-emission-monitor:rogue" "$@" --seconds 1
+  local rc=0
+  wait "$last_pid" || rc=$?
+  [ "$rc" -ne 0 ] || fail "the monitor's identity created a $topic writer"
+  # Exit 3 is the refusal; anything else is shown whole, so that a failure says what happened.
+  if [ "$rc" -ne 3 ] || ! grep -q "^probe: writer $topic refused" "$work/$log.log"; then
+    echo "the $topic probe exited with $rc:"; cat "$work/$log.log" "$work/$log.stderr.log"
+    fail "no refusal of the $topic writer"
+  fi
+}
+expect_refusal deny_spat eco/v2x/spat spat --target "$tls"
+expect_refusal deny_weights eco/train/weights weights --target rogue-run
 echo "monitor identity: $(probe_line deny_spat | cut -c1-60)...; $(probe_line deny_weights | cut -c1-64)..."
 # The same stolen identity with a grant of its own making: the monitor's certificate and key,
 # permissions to publish SPaT and weights signed by the intruder's CA (the foreign one), which
