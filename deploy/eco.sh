@@ -107,7 +107,7 @@ test_all() {
   fuzz_build
   (cd "$root/build/fuzz" && ctest --output-on-failure --timeout 900)
 }
-fuzz_targets=(fuzz_config fuzz_policy_file fuzz_dds_samples)
+fuzz_targets=(fuzz_config fuzz_policy_file fuzz_dds_samples fuzz_monitor_samples)
 fuzz_build() {
   cmake --preset fuzz -S "$root" >/dev/null
   cmake --build "$root/build/fuzz" -j "$jobs" --target fuzz_targets

@@ -103,7 +103,7 @@ std::optional<ClosedWindow> WindowAccumulator::observe(const Tick& tick,
     open_.reset();
   }
   if (!open_) {
-    open_.emplace();
+    open_ = Open{};
     open_->index = index;
     // Every window keeps the three fixed groups, so its rows always say "zero" explicitly.
     open_->groups[fleet_group()];

@@ -45,17 +45,23 @@ foreach(policy ${policies})
 endforeach()
 eco_fuzz_target(fuzz_policy_file SOURCES fuzz_policy_file.cpp LIBS eco_learn)
 
-# Seeds: one valid sample of each type, from the seed maker.
+# Seeds: one valid sample of each type, and one short episode for the monitor, from the seed
+# maker.
 add_executable(make_dds_seeds make_dds_seeds.cpp)
 target_link_libraries(make_dds_seeds PRIVATE eco_v2x eco_spat eco_idl)
 set(dds_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/fuzz_dds_samples)
+set(monitor_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/fuzz_monitor_samples)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/dds_seeds.stamp
-                   COMMAND make_dds_seeds ${dds_corpus}
+                   COMMAND make_dds_seeds ${dds_corpus} ${monitor_corpus}
                    COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_CURRENT_BINARY_DIR}/dds_seeds.stamp
                    DEPENDS make_dds_seeds)
 add_custom_target(dds_seeds ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/dds_seeds.stamp)
 eco_fuzz_target(fuzz_dds_samples SOURCES fuzz_dds_samples.cpp
                 LIBS eco_v2x eco_spat eco_learn eco_training eco_idl)
+eco_fuzz_target(fuzz_monitor_samples SOURCES fuzz_monitor_samples.cpp
+                LIBS eco_fleet_monitor_node eco_idl)
+target_compile_definitions(fuzz_monitor_samples PRIVATE ECO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # What deploy/eco.sh builds in this tree: the targets and their seeds, none of the rest.
-add_custom_target(fuzz_targets DEPENDS fuzz_config fuzz_policy_file fuzz_dds_samples dds_seeds)
+add_custom_target(fuzz_targets DEPENDS fuzz_config fuzz_policy_file fuzz_dds_samples
+                                       fuzz_monitor_samples dds_seeds)

@@ -1,6 +1,7 @@
 #pragma once
 // The sample types the deployment's services take off the network, in the order of the fuzz
-// input's first byte, and the CDR serialisation both the fuzzer and its seed maker use.
+// input's first byte, the emission monitor's record kinds, and the CDR serialisation both the
+// fuzzers and their seed maker use.
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include <cstdint>
@@ -25,6 +26,9 @@ enum class SampleKind : std::uint8_t {
   kRolloutChunk,
   kCount
 };
+
+// The records of fuzz_monitor_samples' input, by its kind byte.
+enum class MonitorRecord : std::uint8_t { kEpisodeEvent, kClock, kVehicleState, kWallStep, kCount };
 
 template <typename PubSubType, typename T>
 std::string serialize(const T& sample) {

@@ -1,6 +1,7 @@
-// Writes the seed corpus of fuzz_dds_samples: one valid sample of every type, as the deployment
-// sends them, behind the byte that selects the type. The fuzzer mutates from there.
-//   make_dds_seeds DIR
+// Writes the seed corpora of fuzz_dds_samples (one valid sample of every type, as the deployment
+// sends them, behind the byte that selects the type) and of fuzz_monitor_samples (one short
+// episode as the emission monitor hears it). The fuzzers mutate from there.
+//   make_dds_seeds SAMPLES_DIR MONITOR_DIR
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,11 +20,64 @@ void write(const std::filesystem::path& dir, eco::fuzz::SampleKind kind, const s
   out << bytes;
 }
 
+// One record of fuzz_monitor_samples' input: kind, payload length (little-endian), payload.
+void record(std::string& input, eco::fuzz::MonitorRecord kind, const std::string& payload) {
+  input.push_back(static_cast<char>(kind));
+  input.push_back(static_cast<char>(payload.size() & 0xff));
+  input.push_back(static_cast<char>((payload.size() >> 8) & 0xff));
+  input += payload;
+}
+
+// Two vehicles over four ticks of one episode, between its start and finish events, with
+// wall-clock steps between the ticks as a live simulator leaves them.
+std::string monitor_episode() {
+  using namespace eco_msgs;
+  using eco::fuzz::MonitorRecord;
+  using eco::fuzz::serialize;
+  std::string input;
+  sim::EpisodeEvent event;
+  event.episode_id("a0001-p20-s0");
+  event.kind(sim::EPISODE_STARTED);
+  event.scenario_id("a0001-p20");
+  record(input, MonitorRecord::kEpisodeEvent, serialize<sim::EpisodeEventPubSubType>(event));
+  for (std::uint64_t tick = 0; tick < 4; ++tick) {
+    const double t = 0.5 * static_cast<double>(tick);
+    for (const bool av : {false, true}) {
+      v2x::VehicleState s;
+      s.vehicle_id(av ? "W0.1" : "W0.0");
+      s.tick(tick);
+      s.time_s(t);
+      s.vehicle_type(av ? "av" : "human");
+      s.is_av(av);
+      s.lane_id("W_in_0");
+      s.lane_position_m(10.0 + 5.0 * t + (av ? 0.0 : 20.0));
+      s.speed_m_s(10.0);
+      s.accel_m_s2(0.5);
+      s.sumo_co2_mg_per_s(2500.0);
+      record(input, MonitorRecord::kVehicleState, serialize<v2x::VehicleStatePubSubType>(s));
+    }
+    sim::Clock clock;
+    clock.simulation_id("eco-simulator");
+    clock.episode_id("a0001-p20-s0");
+    clock.tick(tick);
+    clock.time_s(t);
+    clock.step_s(0.5);
+    clock.commands_applied(tick);
+    record(input, MonitorRecord::kClock, serialize<sim::ClockPubSubType>(clock));
+    record(input, MonitorRecord::kWallStep, std::string(5, '\0'));
+  }
+  event.kind(sim::EPISODE_FINISHED);
+  event.tick(3);
+  event.time_s(1.5);
+  record(input, MonitorRecord::kEpisodeEvent, serialize<sim::EpisodeEventPubSubType>(event));
+  return input;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: make_dds_seeds DIR\n");
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: make_dds_seeds SAMPLES_DIR MONITOR_DIR\n");
     return 2;
   }
   using namespace eco_msgs;
@@ -107,5 +161,9 @@ int main(int argc, char** argv) {
   chunk.wall_s(1.5);
   write(dir, SampleKind::kRolloutChunk, "rollout_chunk",
         serialize<training::RolloutChunkPubSubType>(chunk));
+
+  const std::filesystem::path monitor_dir = argv[2];
+  std::filesystem::create_directories(monitor_dir);
+  std::ofstream(monitor_dir / "episode", std::ios::binary | std::ios::trunc) << monitor_episode();
   return 0;
 }
