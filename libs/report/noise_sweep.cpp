@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "common/csv.hpp"
+#include "report/format.hpp"
 
 namespace eco::report {
 
@@ -86,11 +87,11 @@ std::string sweep_csv(const std::vector<SweepPoint>& points, const std::string& 
   std::sort(rows.begin(), rows.end(), [](const SweepPoint& a, const SweepPoint& b) {
     return std::tie(a.method, a.level) < std::tie(b.method, b.level);
   });
-  const auto num = [](double x) { return std::isfinite(x) ? csv::format_number(x) : "nan"; };
   for (const auto& p : rows) {
-    out += csv::join_row({axis, num(p.level), p.method, std::to_string(p.scenarios),
-                          num(p.co2_g_per_veh), num(p.idm_co2_g_per_veh), num(p.change.mean_pct),
-                          num(p.change.pooled_pct), num(p.change.mean_lo), num(p.change.mean_hi)}) +
+    out += csv::join_row({axis, csv_number(p.level), p.method, std::to_string(p.scenarios),
+                          csv_number(p.co2_g_per_veh), csv_number(p.idm_co2_g_per_veh),
+                          csv_number(p.change.mean_pct), csv_number(p.change.pooled_pct),
+                          csv_number(p.change.mean_lo), csv_number(p.change.mean_hi)}) +
            "\n";
   }
   return out;

@@ -1,7 +1,6 @@
 #include "report/report.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -10,6 +9,7 @@
 #include "common/files.hpp"
 #include "common/process.hpp"
 #include "report/comparison.hpp"
+#include "report/format.hpp"
 #include "report/noise_sweep.hpp"
 #include "report/safety.hpp"
 #include "report/table1.hpp"
@@ -18,14 +18,6 @@ namespace eco::report {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string num(double x) { return std::isfinite(x) ? csv::format_number(x) : "nan"; }
-
-std::string fixed(double x, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*f", digits, x);
-  return b;
-}
 
 // One suite's results: IDM and every method that has a file.
 struct Suite {
@@ -103,10 +95,11 @@ std::string profiles_csv(const std::vector<MethodResults>& methods) {
       const double a = value(p.method, Metric::co2), b = value(p.baseline, Metric::co2);
       if (!std::isfinite(a) || !std::isfinite(b) || !(b > 0.0)) continue;
       const ResultRow& r = p.method.row;
-      std::vector<std::string> f = {r.scenario_id, r.approach_id, num(r.penetration), r.left_turn};
-      for (const double x : r.context) f.push_back(num(x));
+      std::vector<std::string> f = {r.scenario_id, r.approach_id, csv_number(r.penetration),
+                                    r.left_turn};
+      for (const double x : r.context) f.push_back(csv_number(x));
       f.push_back(m.method);
-      f.push_back(num(-100.0 * (a - b) / b));
+      f.push_back(csv_number(-100.0 * (a - b) / b));
       out += csv::join_row(f) + "\n";
     }
   }
@@ -136,40 +129,34 @@ Cost cost_of(const fs::path& results_dir, const std::vector<const ResultsFile*>&
   Cost c;
   c.csv = "stage,wall_s,episodes,episode_wall_s\n";
   c.markdown =
-      "| stage | wall time | episodes | episode time summed over workers |\n"
-      "| --- | --- | --- | --- |\n";
+      markdown_header({"stage", "wall time", "episodes", "episode time summed over workers"});
   const fs::path stages = results_dir / "stages.csv";
   if (fs::exists(stages)) {
     const csv::Table t = csv::read_file(stages);
     for (std::size_t i = 0; i < t.size(); ++i) {
       const double wall = t.number(i, "wall_s");
-      c.csv += csv::join_row({t.cell(i, "stage"), num(wall), "", ""}) + "\n";
-      c.markdown += "| " + t.cell(i, "stage") + " | " + fixed(wall, 0) + " s | | |\n";
+      c.csv += csv::join_row({t.cell(i, "stage"), csv_number(wall), "", ""}) + "\n";
+      c.markdown += markdown_row({t.cell(i, "stage"), fixed(wall, 0) + " s", "", ""});
     }
   }
   for (const ResultsFile* f : files) {
     double episode = 0.0;
     for (const auto& r : f->rows) episode += r.wall_s;
     const std::string name = f->source.filename().string();
-    c.csv += csv::join_row({"episodes:" + name, "", std::to_string(f->rows.size()), num(episode)}) +
-             "\n";
-    c.markdown += "| episodes of " + name + " | | " + std::to_string(f->rows.size()) + " | " +
-                  fixed(episode, 0) + " s |\n";
+    const std::string episodes = std::to_string(f->rows.size());
+    c.csv += csv::join_row({"episodes:" + name, "", episodes, csv_number(episode)}) + "\n";
+    c.markdown += markdown_row({"episodes of " + name, "", episodes, fixed(episode, 0) + " s"});
   }
   return c;
 }
 
 std::string sweep_markdown(const std::vector<SweepPoint>& points) {
-  std::string out =
-      "| impairment | level | method | scenarios | CO2 g/veh | IDM CO2 g/veh | change "
-      "vs IDM (per scenario) | pooled |\n| --- | --- | --- | --- | --- | --- | --- "
-      "| --- |\n";
+  std::string out = markdown_header({"impairment", "level", "method", "scenarios", "CO2 g/veh",
+                                     "IDM CO2 g/veh", "change vs IDM (per scenario)", "pooled"});
   for (const auto& p : points) {
-    char line[320];
-    std::snprintf(line, sizeof line, "| %s | %g | %s | %zu | %.2f | %.2f | %+.2f %% | %+.2f %% |\n",
-                  p.axis.c_str(), p.level, p.method.c_str(), p.scenarios, p.co2_g_per_veh,
-                  p.idm_co2_g_per_veh, p.change.mean_pct, p.change.pooled_pct);
-    out += line;
+    out += markdown_row({p.axis, general(p.level), p.method, std::to_string(p.scenarios),
+                         fixed(p.co2_g_per_veh, 2), fixed(p.idm_co2_g_per_veh, 2),
+                         pct(p.change.mean_pct), pct(p.change.pooled_pct)});
   }
   return out;
 }

@@ -1,9 +1,9 @@
 #include "report/safety.hpp"
 
-#include <cstdio>
 #include <map>
 
 #include "common/csv.hpp"
+#include "report/format.hpp"
 
 namespace eco::report {
 
@@ -45,17 +45,15 @@ std::string safety_csv(const std::vector<SafetyRow>& rows) {
 }
 
 std::string safety_markdown(const std::vector<SafetyRow>& rows) {
-  std::string out =
-      "| method | penetration | episodes | collisions (vehicles) | episodes with a collision | "
-      "emergency brakes | red-light violations | commands limited |\n"
-      "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  std::string out = markdown_header({"method", "penetration", "episodes", "collisions (vehicles)",
+                                     "episodes with a collision", "emergency brakes",
+                                     "red-light violations", "commands limited"});
   for (const auto& s : rows) {
-    char line[320];
-    std::snprintf(line, sizeof line, "| %s | %g %% | %zu | %ld | %zu | %ld | %ld | %ld |\n",
-                  s.method.c_str(), 100.0 * s.penetration, s.episodes, s.collisions,
-                  s.episodes_with_collisions, s.emergency_brakes, s.red_light_violations,
-                  s.limited_commands);
-    out += line;
+    out +=
+        markdown_row({s.method, general(100.0 * s.penetration) + " %", std::to_string(s.episodes),
+                      std::to_string(s.collisions), std::to_string(s.episodes_with_collisions),
+                      std::to_string(s.emergency_brakes), std::to_string(s.red_light_violations),
+                      std::to_string(s.limited_commands)});
   }
   return out;
 }

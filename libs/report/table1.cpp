@@ -1,10 +1,10 @@
 #include "report/table1.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "common/csv.hpp"
 #include "config/yaml_section.hpp"
+#include "report/format.hpp"
 
 namespace eco::report {
 
@@ -54,15 +54,6 @@ std::string label_of(const std::string& method) {
   return method;
 }
 
-std::string pct(double x) {
-  if (!std::isfinite(x)) return "–";
-  char b[32];
-  std::snprintf(b, sizeof b, "%+.2f %%", x);
-  return b;
-}
-
-std::string num(double x) { return std::isfinite(x) ? csv::format_number(x) : "nan"; }
-
 const Cell* find(const Table1& t, const std::string& method, double pen, const std::string& m) {
   for (const auto& c : t.cells) {
     if (c.method == method && c.penetration == pen && c.metric == m) return &c;
@@ -108,65 +99,61 @@ Table1 build_table1(std::string set, std::string emission_model, std::vector<Met
 }
 
 std::string table1_markdown(const Table1& t, bool details) {
-  std::string out =
-      "| method | 20 %: CO2 ↓ | speed ↑ | throughput ↑ | 100 %: CO2 ↓ | speed ↑ | throughput ↑ |\n"
-      "| --- | --- | --- | --- | --- | --- | --- |\n";
+  std::string out = markdown_header({"method", "20 %: CO2 ↓", "speed ↑", "throughput ↑",
+                                     "100 %: CO2 ↓", "speed ↑", "throughput ↑"});
+  const auto with_pooled = [](const Cell& c) {
+    return pct(c.stats.mean_pct) + " (pooled " + pct(c.stats.pooled_pct) + ")";
+  };
   for (const auto& m : t.methods) {
-    out += "| " + label_of(m.method) + " |";
+    std::vector<std::string> row = {label_of(m.method)};
     for (const double pen : table1_penetrations()) {
       for (const char* metric : {"co2", "speed", "throughput"}) {
         const Cell* c = find(t, m.method, pen, metric);
-        out += c ? " " + pct(c->stats.mean_pct) + " (pooled " + pct(c->stats.pooled_pct) + ") |"
-                 : " not evaluated |";
+        row.push_back(c ? with_pooled(*c) : "not evaluated");
       }
     }
-    out += "\n";
+    out += markdown_row(row);
   }
   for (const auto& m : t.methods) {
     if (!m.pairs) continue;
     bool any = false;
-    std::string row = "| " + label_of(m.method) + " (paper) |";
+    std::vector<std::string> row = {label_of(m.method) + " (paper)"};
     for (const double pen : table1_penetrations()) {
       for (const char* metric : {"co2", "speed", "throughput"}) {
         const Cell* c = find(t, m.method, pen, metric);
         any = any || (c && c->paper_pct);
-        row += " " + (c && c->paper_pct ? pct(*c->paper_pct) : std::string("–")) + " |";
+        row.push_back(c && c->paper_pct ? pct(*c->paper_pct) : "–");
       }
     }
-    if (any) out += row + "\n";
+    if (any) out += markdown_row(row);
   }
   for (const auto& m : t.methods) {
     if (!m.pairs) continue;
-    std::string row = "| " + label_of(m.method) + ", IntersectionZoo rule |";
+    std::vector<std::string> row = {label_of(m.method) + ", IntersectionZoo rule"};
     for (const double pen : table1_penetrations()) {
       const Cell* c = find(t, m.method, pen, "co2_zoo");
-      row += " " +
-             (c ? pct(c->stats.mean_pct) + " (pooled " + pct(c->stats.pooled_pct) + ")"
-                : std::string("–")) +
-             " | | |";
+      row.insert(row.end(), {c ? with_pooled(*c) : "–", "", ""});
     }
-    out += row + "\n";
+    out += markdown_row(row);
   }
   for (const auto& m : t.methods) {
     if (!m.pairs) out += "\n" + label_of(m.method) + ": not evaluated — " + m.missing + ".\n";
   }
   if (!details) return out;
-  out +=
-      "\n| method | penetration | metric | scenarios | per-scenario mean [95 % CI] | pooled [95 % "
-      "CI] | median | improved | paper |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- "
-      "|\n";
-  char line[512];
+  out += "\n" + markdown_header({"method", "penetration", "metric", "scenarios",
+                                 "per-scenario mean [95 % CI]", "pooled [95 % CI]", "median",
+                                 "improved", "paper"});
+  const auto interval = [](double mid, double lo, double hi) {
+    return pct(mid) + " [" + pct(lo) + ", " + pct(hi) + "]";
+  };
   for (const auto& c : t.cells) {
     const auto& s = c.stats;
-    std::snprintf(line, sizeof line,
-                  "| %s | %.0f %% | %s | %zu | %s [%s, %s] | %s [%s, %s] | %s | %.1f %% | %s |\n",
-                  label_of(c.method).c_str(), 100.0 * c.penetration,
-                  c.metric == "co2_zoo" ? "CO2, IntersectionZoo rule" : c.metric.c_str(), s.n,
-                  pct(s.mean_pct).c_str(), pct(s.mean_lo).c_str(), pct(s.mean_hi).c_str(),
-                  pct(s.pooled_pct).c_str(), pct(s.pooled_lo).c_str(), pct(s.pooled_hi).c_str(),
-                  pct(s.median_pct).c_str(), 100.0 * s.share_improved,
-                  c.paper_pct ? pct(*c.paper_pct).c_str() : "–");
-    out += line;
+    out += markdown_row({label_of(c.method), fixed(100.0 * c.penetration, 0) + " %",
+                         c.metric == "co2_zoo" ? "CO2, IntersectionZoo rule" : c.metric,
+                         std::to_string(s.n), interval(s.mean_pct, s.mean_lo, s.mean_hi),
+                         interval(s.pooled_pct, s.pooled_lo, s.pooled_hi), pct(s.median_pct),
+                         fixed(100.0 * s.share_improved, 1) + " %",
+                         c.paper_pct ? pct(*c.paper_pct) : "–"});
   }
   return out;
 }
@@ -181,18 +168,20 @@ std::string table1_csv_rows(const Table1& t) {
   for (const auto& m : t.methods) {
     if (m.pairs) continue;
     for (const double pen : table1_penetrations()) {
-      out += csv::join_row({t.set, t.emission_model, m.method, num(pen), "co2", "not_evaluated",
-                            "0", "", "", "", "", "", "", "", "", ""}) +
+      out += csv::join_row({t.set, t.emission_model, m.method, csv_number(pen), "co2",
+                            "not_evaluated", "0", "", "", "", "", "", "", "", "", ""}) +
              "\n";
     }
   }
   for (const auto& c : t.cells) {
     const auto& s = c.stats;
-    out += csv::join_row({t.set, t.emission_model, c.method, num(c.penetration), c.metric, "ok",
-                          std::to_string(s.n), num(s.mean_pct), num(s.mean_lo), num(s.mean_hi),
-                          num(s.pooled_pct), num(s.pooled_lo), num(s.pooled_hi), num(s.median_pct),
-                          num(s.share_improved), c.paper_pct ? num(*c.paper_pct) : ""}) +
-           "\n";
+    out +=
+        csv::join_row({t.set, t.emission_model, c.method, csv_number(c.penetration), c.metric, "ok",
+                       std::to_string(s.n), csv_number(s.mean_pct), csv_number(s.mean_lo),
+                       csv_number(s.mean_hi), csv_number(s.pooled_pct), csv_number(s.pooled_lo),
+                       csv_number(s.pooled_hi), csv_number(s.median_pct),
+                       csv_number(s.share_improved), c.paper_pct ? csv_number(*c.paper_pct) : ""}) +
+        "\n";
   }
   return out;
 }

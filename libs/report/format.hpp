@@ -1,0 +1,18 @@
+#pragma once
+// How the report writes numbers and Markdown tables: one way for every table it makes.
+#include <string>
+#include <vector>
+
+namespace eco::report {
+
+std::string csv_number(double x);         // shortest exact form; "nan" when not finite
+std::string fixed(double x, int digits);  // printf's %.*f
+std::string general(double x);            // printf's %g
+std::string pct(double x);                // "+1.23 %"; "–" when not finite
+
+// A Markdown table's header line with its separator, and one row of it; an empty cell is
+// written "| |".
+std::string markdown_header(const std::vector<std::string>& columns);
+std::string markdown_row(const std::vector<std::string>& cells);
+
+}  // namespace eco::report
