@@ -18,8 +18,8 @@ endif()
 
 option(ECO_BUILD_TESTS "Build the test suite" ON)
 option(ECO_BUILD_BENCHMARKS "Build the benchmarks" ON)
-# The `fuzz` preset: the libraries and the libFuzzer targets only (clang, ASan, UBSan).
-option(ECO_FUZZ "Build the libFuzzer targets instead of the services and tests" OFF)
+# The `fuzz` preset: the libraries, the libFuzzer targets and the unit tests (clang, ASan, UBSan).
+option(ECO_FUZZ "Build the libFuzzer targets and unit tests instead of the services and tests" OFF)
 
 # The shared data of the paper's group (NeuralMOVES weights). Default: the checkout's sibling.
 set(ECO_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder holding data/neuralmoves")
@@ -40,8 +40,13 @@ set_target_properties(sumo::libsumo PROPERTIES IMPORTED_LOCATION "${SUMOCPP_LIBR
 add_subdirectory(idl)
 add_subdirectory(libs)
 if(ECO_FUZZ)
+  # The sanitizer tree: the fuzz targets, and the unit tests on the same ASan and UBSan
+  # libraries, so that running the unit tests sanitized costs only their own compilation.
   enable_testing()
   add_subdirectory(tests/fuzz)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests/unit)
   return()
 endif()
 add_subdirectory(services)

@@ -8,8 +8,9 @@
 #                           the web dashboard (its address is printed first)
 #   deploy/eco.sh eval      install + build, then IDM and the nominal controller evaluated on the
 #                           default suite, printing their tables
-#   deploy/eco.sh test      install + build, then every test (ctest), and the fuzz targets
-#                           (CMake preset fuzz: clang, ASan, UBSan) for a bounded, seeded run
+#   deploy/eco.sh test      install + build, then every test (ctest), and in the sanitizer tree
+#                           (CMake preset fuzz: clang, ASan, UBSan) the unit tests again and the
+#                           fuzz targets for a bounded, seeded run
 #   deploy/eco.sh fuzz [S]  install, then each fuzz target for S seconds (default 300), new
 #                           inputs and any crash kept under out/fuzz/
 #   deploy/eco.sh bench     install + build, then the benchmarks (full suite: slow)
@@ -104,8 +105,9 @@ evaluate() {
 
 test_all() {
   (cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 900)
-  fuzz_build
-  (cd "$root/build/fuzz" && ctest --output-on-failure --timeout 900)
+  cmake --preset fuzz -S "$root" >/dev/null
+  cmake --build "$root/build/fuzz" -j "$jobs"
+  (cd "$root/build/fuzz" && ctest --output-on-failure -j "$jobs" --timeout 900)
 }
 fuzz_targets=(fuzz_config fuzz_policy_file fuzz_dds_samples fuzz_monitor_samples)
 fuzz_build() {

@@ -2,7 +2,16 @@
 
 #include <atomic>
 
+// GCC says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
 #if defined(__SANITIZE_ADDRESS__)
+#define ECO_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ECO_ADDRESS_SANITIZER 1
+#endif
+#endif
+
+#if defined(ECO_ADDRESS_SANITIZER)
 
 namespace eco::learn::testing {
 bool allocation_counting_available() { return false; }
