@@ -15,7 +15,8 @@
 #                           inputs and any crash kept under out/fuzz/
 #   deploy/eco.sh bench     install + build, then the benchmarks (full suite: slow)
 #   deploy/eco.sh train     install + build, then the paper suite and the four trained policies
-#                           (MRTL and MTL at 20 % and 100 %) into configs/policies/<run>/
+#                           (MRTL and MTL at 20 % and 100 %) into configs/policies/<run>/; a run
+#                           with snapshots ships the one chosen by deploy/select_policy.sh
 #   deploy/eco.sh report    install + build, then the results report from scratch: suites, every
 #                           method evaluated, noise sweeps, docs/results and README's Results
 #                           (deploy/reproduce.sh; 25-70 min on 2 cores)
@@ -136,9 +137,20 @@ train() {
   for run in ${ECO_TRAIN_RUNS:-mrtl-p20 mrtl-p100 mtl-p20 mtl-p100}; do
     "$build/services/trainer/eco-trainer" --config "$root/configs/training/$run.yaml" \
       --catalog "$root/out/scenarios/paper/catalog.csv" --out "$root/out/training/$run" --resume
-    mkdir -p "$root/configs/policies/$run"
-    cp "$root/out/training/$run/policy.eco" "$root/out/training/$run/training_log.csv" \
-      "$root/configs/policies/$run/"
+    local out="$root/out/training/$run" dest="$root/configs/policies/$run"
+    mkdir -p "$dest"
+    cp "$out/training_log.csv" "$dest/"
+    if [ -d "$out/snapshots" ]; then
+      # A run with snapshots ships the one that does best on training approaches.
+      local config="$root/configs/training/$run.yaml"
+      ECO_JOBS="$jobs" "$root/deploy/select_policy.sh" "$build" "$out" \
+        "$root/out/scenarios/paper/catalog.csv" "$(sed -n 's/^method: *//p' "$config")" \
+        "$(sed -n 's/^penetration: *//p' "$config")"
+      cp "$out/selected.eco" "$dest/policy.eco"
+      cp "$out/selection.csv" "$dest/"
+    else
+      cp "$out/policy.eco" "$dest/"
+    fi
   done
 }
 

@@ -22,6 +22,7 @@ TrainingConfig load_training_config(const std::filesystem::path& file) {
   c.iterations = static_cast<int>(root.integer("iterations", {1, 100000}));
   c.episodes_per_iteration = static_cast<int>(root.integer("episodes_per_iteration", {1, 1024}));
   c.checkpoint_every = static_cast<int>(root.integer_or("checkpoint_every", {1, 100000}, 10));
+  c.snapshot_every = static_cast<int>(root.integer_or("snapshot_every", {0, 100000}, 0));
 
   const std::string evaluation = root.text("evaluation");
   c.evaluation = eval::load_eval_config(service::config_relative(root, evaluation));

@@ -28,6 +28,9 @@ struct TrainingConfig {
   int iterations = 400;
   int episodes_per_iteration = 12;
   int checkpoint_every = 10;
+  // Every this many iterations the policy is also kept as snapshots/iter-NNNNNN.eco, for the
+  // choice of the shipped one among them (deploy/select_policy.sh); 0: none.
+  int snapshot_every = 0;
   eval::EvalConfig evaluation;  // with the training horizon applied
   rl::RewardWeights reward;
   // The learner's rewards are the paper's times this (a fixed scale keeps the critic's targets

@@ -21,10 +21,18 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::filesystem::path checkpoint_dir(const std::filesystem::path& out, std::uint32_t version) {
+std::string iteration_name(std::uint32_t version) {
   char name[32];
   std::snprintf(name, sizeof name, "iter-%06u", version);
-  return out / "checkpoints" / name;
+  return name;
+}
+
+std::filesystem::path checkpoint_dir(const std::filesystem::path& out, std::uint32_t version) {
+  return out / "checkpoints" / iteration_name(version);
+}
+
+std::filesystem::path snapshot_file(const std::filesystem::path& out, std::uint32_t version) {
+  return out / "snapshots" / (iteration_name(version) + ".eco");
 }
 
 std::vector<std::string> environment() {
@@ -261,6 +269,12 @@ int TrainerNode::run(const std::filesystem::path& health_file) {
     if (static_cast<int>(learner_.version()) % config_.checkpoint_every == 0 ||
         static_cast<int>(learner_.version()) == config_.iterations) {
       checkpoint();
+    }
+    if (config_.snapshot_every > 0 &&
+        static_cast<int>(learner_.version()) % config_.snapshot_every == 0) {
+      const auto file = snapshot_file(options_.out_dir, learner_.version());
+      std::filesystem::create_directories(file.parent_path());
+      learn::save_policy_file(file, learner_.policy());
     }
   }
   publish_policy();

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The trainer and its rollout workers as real processes over loopback DDS:
-#   1. a run completes and writes its policy, log and checkpoints;
+#   1. a run completes and writes its policy, log, checkpoints and snapshots, and
+#      deploy/select_policy.sh picks one of the snapshots;
 #   2. a run whose trainer is killed -9 after a checkpoint and then resumed ends with exactly the
 #      policy of the uninterrupted run (same seed);
 #   3. a rollout worker killed -9 mid-run is replaced, its task reassigned, and training still
@@ -23,6 +24,7 @@ sed -i "s|\.\./\.\./\.\./|$src/|" "$work/tiny.yaml"
 # seen: a tiny iteration takes only a tenth of a second on a fast machine.
 iterations=10
 sed -i "s/^iterations: 3/iterations: $iterations/" "$work/tiny.yaml"
+echo "snapshot_every: 5" >> "$work/tiny.yaml"
 # `exec` so that `run ... &` leaves $! the trainer itself, not a subshell around it.
 run() { exec "$trainer" --config "$work/tiny.yaml" --catalog "$work/suite/catalog.csv" --domain "$domain" "$@"; }
 run_with() { exec "$trainer" --catalog "$work/suite/catalog.csv" --domain "$domain" "$@"; }
@@ -37,8 +39,27 @@ cat "$work/a.log"
 [ "$(cat "$work/a/checkpoints/latest")" = "$(printf 'iter-%06d' "$iterations")" ] ||
   fail "latest checkpoint is not $iterations"
 
-echo "== 1b. the trained policy drives the same in process and through eco-policy over DDS"
+[ "$(cd "$work/a/snapshots" && echo *)" = "iter-000005.eco iter-000010.eco" ] ||
+  fail "expected the snapshots of iterations 5 and 10"
 short="$src/tests/integration/data/short.yaml"
+
+echo "== 1a. the shipped policy chosen among the snapshots on training approaches"
+ECO_JOBS=2 "$src/deploy/select_policy.sh" "$build" "$work/a" "$work/suite/catalog.csv" mrtl 0.2 \
+  "$short" 2> "$work/select.log" || { cat "$work/select.log"; fail "select_policy failed"; }
+cat "$work/select.log"
+# Iteration 10 is both the last snapshot and the final policy: evaluated once.
+[ "$(cut -d, -f1 "$work/a/selection.csv" | tr '\n' ' ')" = "candidate iter-000005 iter-000010 " ] ||
+  { cat "$work/a/selection.csv"; fail "expected one row per snapshot"; }
+[ "$(grep -c ',1$' "$work/a/selection.csv")" -eq 1 ] || fail "not exactly one candidate selected"
+chosen="$(grep ',1$' "$work/a/selection.csv" | cut -d, -f1)"
+cmp "$work/a/selected.eco" "$work/a/snapshots/$chosen.eco" || fail "selected.eco is not $chosen"
+if "$src/deploy/select_policy.sh" "$build" "$work/a" "$work/suite/catalog.csv" mrtl 0.5 "$short" \
+  2> "$work/select-bad.log"; then
+  fail "a penetration without training scenarios was accepted"
+fi
+grep -q "no training scenario at penetration 0.5" "$work/select-bad.log" || { cat "$work/select-bad.log"; fail "unclear error"; }
+
+echo "== 1b. the trained policy drives the same in process and through eco-policy over DDS"
 for t in inprocess dds; do
   "$build/services/eval/eco-eval" --catalog "$work/suite/catalog.csv" --method mrtl \
     --policy "$work/a/policy.eco" --config "$short" --filter scenario_id=a0001-p20 \

@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# Chooses the policy a training run ships, among its snapshots (`snapshot_every` of the training
+# config) and its final policy: each is evaluated on every third approach of the catalog's
+# training split at the run's penetration, beside IDM on the same scenarios, and the one with the
+# lowest mean per-scenario change in CO2 per vehicle wins. Only training approaches are used, so
+# the test split stays unseen. Writes RUN_DIR/selection.csv (one row per candidate) and copies the
+# winner to RUN_DIR/selected.eco.
+#
+#   deploy/select_policy.sh BUILD_DIR RUN_DIR CATALOG METHOD PENETRATION [EVAL_CONFIG]
+#
+# METHOD: mrtl | mtl; PENETRATION as the catalog writes it (0.2, 1). EVAL_CONFIG: the evaluation
+# config (default configs/eval/default.yaml: 1000 s episodes). ECO_JOBS: eco-eval workers.
+set -euo pipefail
+
+[ $# -ge 5 ] || { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+build="$(cd "$1" && pwd)"
+run_dir="$2"
+catalog="$3"
+method="$4"
+penetration="$5"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+config="${6:-$root/configs/eval/default.yaml}"
+jobs="${ECO_JOBS:-$(nproc)}"
+eval_="$build/services/eval/eco-eval"
+
+[ -f "$catalog" ] || { echo "select_policy: catalog $catalog does not exist" >&2; exit 2; }
+[ -f "$run_dir/policy.eco" ] || { echo "select_policy: $run_dir has no policy.eco (an unfinished run?)" >&2; exit 2; }
+candidates=()
+for snapshot in "$run_dir"/snapshots/iter-*.eco; do
+  [ -e "$snapshot" ] && candidates+=("$snapshot")
+done
+# The final policy, unless the last snapshot is that same iteration.
+last="${candidates[${#candidates[@]}-1]:-}"
+if [ -z "$last" ] || [ "$(head -c 4096 "$last" | sed -n 2p | grep -o '"policy_version":[0-9]*')" != \
+  "$(head -c 4096 "$run_dir/policy.eco" | sed -n 2p | grep -o '"policy_version":[0-9]*')" ]; then
+  candidates+=("$run_dir/policy.eco")
+fi
+
+# The catalog's paths are relative to its folder: the subset sits beside it.
+subset="$(dirname "$catalog")/selection-$(basename "$run_dir").csv"
+python3 - "$catalog" "$subset" "$penetration" <<'PY'
+import csv, sys
+source, subset, penetration = sys.argv[1], sys.argv[2], float(sys.argv[3])
+with open(source, newline="") as f:
+    reader = csv.DictReader(f)
+    rows = [r for r in reader if r["split"] == "train" and float(r["penetration"]) == penetration]
+    fields = reader.fieldnames
+approaches = sorted({r["approach_id"] for r in rows})
+kept = set(approaches[::3])
+rows = [r for r in rows if r["approach_id"] in kept]
+if not rows:
+    sys.exit(f"select_policy: {source} has no training scenario at penetration {penetration:g}")
+with open(subset, "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=fields)
+    w.writeheader()
+    w.writerows(rows)
+print(f"select_policy: {len(rows)} training scenarios at penetration {penetration:g}", file=sys.stderr)
+PY
+
+work="$run_dir/selection"
+mkdir -p "$work"
+"$eval_" --catalog "$subset" --method idm --config "$config" --jobs "$jobs" --quiet \
+  --out "$work/idm.csv" >/dev/null
+for policy in "${candidates[@]}"; do
+  name="$(basename "$policy" .eco)"
+  echo "select_policy: evaluating $name" >&2
+  "$eval_" --catalog "$subset" --method "$method" --policy "$policy" --config "$config" \
+    --jobs "$jobs" --quiet --out "$work/$name.csv" >/dev/null
+done
+
+python3 - "$work" "$run_dir" "${candidates[@]}" <<'PY'
+import csv, os, shutil, statistics, sys
+work, run_dir, candidates = sys.argv[1], sys.argv[2], sys.argv[3:]
+def load(path):
+    return {(r["scenario_id"], r["seed"]): r for r in csv.DictReader(open(path))}
+idm = load(os.path.join(work, "idm.csv"))
+def change(rows, column):
+    keys = [k for k in rows if float(idm[k]["vehicles_counted"]) > 0 and float(rows[k]["vehicles_counted"]) > 0]
+    return statistics.fmean(100 * (float(rows[k][column]) / float(idm[k][column]) - 1) for k in keys)
+table = []
+for policy in candidates:
+    name = os.path.basename(policy)[: -len(".eco")]
+    rows = load(os.path.join(work, name + ".csv"))
+    table.append((change(rows, "co2_g_per_veh"), change(rows, "mean_speed_m_s"),
+                  change(rows, "throughput_veh"), name, policy))
+with open(os.path.join(run_dir, "selection.csv"), "w") as f:
+    f.write("candidate,co2_change_pct,speed_change_pct,throughput_change_pct,selected\n")
+    best = min(table, key=lambda t: t[0])
+    for co2, speed, thr, name, _ in table:
+        f.write(f"{name},{co2:.4f},{speed:.4f},{thr:.4f},{int(name == best[3])}\n")
+        print(f"select_policy: {name:12s} CO2 {co2:+.2f} %  speed {speed:+.2f} %  throughput {thr:+.2f} % vs IDM",
+              file=sys.stderr)
+shutil.copyfile(best[4], os.path.join(run_dir, "selected.eco"))
+print(f"select_policy: {best[3]} selected -> {os.path.join(run_dir, 'selected.eco')}", file=sys.stderr)
+PY
