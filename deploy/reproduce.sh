@@ -18,6 +18,9 @@
 #   ECO_REPORT_README    Markdown file whose results section is rewritten (default README.md;
 #                        empty: none)
 #   ECO_POLICY_DIR       trained policies (default configs/policies)
+#   ECO_REPORT_METHODS   re-evaluate only these methods (e.g. "mrtl" after retraining it),
+#                        keeping the other methods' results and stage times of the last run in
+#                        $ECO_REPORT_WORK/results; suites and report are redone as usual
 # Learned methods run where their policy files exist, $ECO_POLICY_DIR/<method>-p20/policy.eco
 # for 20 % penetration and -p100 for 100 %; a method missing either is skipped, and the report
 # says it was not evaluated.
@@ -45,9 +48,7 @@ bias_levels=(-0.5 -0.25 0.25 0.5)
 delay_levels=(2 4 10)
 loss_levels=(0.1 0.3 0.6)
 
-rm -rf "$results"
-mkdir -p "$results/noise"
-echo "stage,wall_s" > "$results/stages.csv"
+redo="${ECO_REPORT_METHODS:-}"
 stage_started=0
 stage_name=""
 begin() {
@@ -71,6 +72,26 @@ for m in mrtl mtl; do
     echo "skipping $m: needs $(policy_of "$m" 20) and $(policy_of "$m" 100)" >&2
   fi
 done
+
+if [ -z "$redo" ]; then
+  rm -rf "$results"
+  mkdir -p "$results/noise"
+  echo "stage,wall_s" > "$results/stages.csv"
+else
+  [ -f "$results/stages.csv" ] || { echo "ECO_REPORT_METHODS: $results holds no earlier run" >&2; exit 2; }
+  read -r -a methods_redone <<< "$redo"
+  for m in "${methods_redone[@]}"; do
+    [[ " ${methods[*]} " == *" $m "* ]] || { echo "ECO_REPORT_METHODS: no method '$m' to evaluate" >&2; exit 2; }
+    rm -f "$results"/*-"$m".csv "$results"/noise/"$m"-*.csv
+  done
+  # The stages about to be redone leave the cost table; the others keep their measured times.
+  awk -F, -v redo=" $redo " 'NR == 1 { print; next }
+    { n = split($1, w, " "); again = ($1 ~ /^generate / || $1 == "report")
+      for (i = 1; i <= n; i++) if (index(redo, " " w[i] " ")) again = 1
+      if (!again) print }' "$results/stages.csv" > "$results/stages.csv.tmp"
+  mv "$results/stages.csv.tmp" "$results/stages.csv"
+  methods=("${methods_redone[@]}")
+fi
 
 # evaluate METHOD CATALOG OUT [eco-eval options...]: learned methods run once per penetration
 # with that penetration's policy, into one results file.
@@ -147,6 +168,19 @@ for m in "${methods[@]}"; do
   done
   end
 done
+
+# Stages in the order of a full run (a partial one appended its own after the kept ones).
+{
+  head -n 1 "$results/stages.csv"
+  tail -n +2 "$results/stages.csv" | awk -F, '
+    BEGIN { rank["idm"] = 0; rank["nominal"] = 1; rank["mrtl"] = 2; rank["mtl"] = 3 }
+    { n = split($1, w, " "); key = 99
+      if (w[1] == "generate") key = (w[2] == "wide")
+      if (w[1] == "evaluate") key = 10 + 10 * (w[4] == "wide") + rank[w[2]]
+      if (w[1] == "noise") key = 30 + rank[w[4]]
+      printf "%d\t%d\t%s\n", key, NR, $0 }' | sort -t "$(printf '\t')" -k1,1n -k2,2n | cut -f3-
+} > "$results/stages.csv.tmp"
+mv "$results/stages.csv.tmp" "$results/stages.csv"
 
 begin "report"
 "$report" --results "$results" --out "$report_out" ${readme:+--readme "$readme"}
