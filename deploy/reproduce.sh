@@ -20,7 +20,8 @@
 #   ECO_POLICY_DIR       trained policies (default configs/policies)
 #   ECO_REPORT_METHODS   re-evaluate only these methods (e.g. "mrtl" after retraining it),
 #                        keeping the other methods' results and stage times of the last run in
-#                        $ECO_REPORT_WORK/results; suites and report are redone as usual
+#                        $ECO_REPORT_WORK/results; the suites are checked (and rebuilt where out
+#                        of date), the report redone
 # Learned methods run where their policy files exist, $ECO_POLICY_DIR/<method>-p20/policy.eco
 # for 20 % penetration and -p100 for 100 %; a method missing either is skipped, and the report
 # says it was not evaluated.
@@ -84,9 +85,10 @@ else
     [[ " ${methods[*]} " == *" $m "* ]] || { echo "ECO_REPORT_METHODS: no method '$m' to evaluate" >&2; exit 2; }
     rm -f "$results"/*-"$m".csv "$results"/noise/"$m"-*.csv
   done
-  # The stages about to be redone leave the cost table; the others keep their measured times.
+  # The stages about to be redone leave the cost table; the others keep their measured times
+  # (the suites too: here they are only checked, which is not what generating them costs).
   awk -F, -v redo=" $redo " 'NR == 1 { print; next }
-    { n = split($1, w, " "); again = ($1 ~ /^generate / || $1 == "report")
+    { n = split($1, w, " "); again = ($1 == "report")
       for (i = 1; i <= n; i++) if (index(redo, " " w[i] " ")) again = 1
       if (!again) print }' "$results/stages.csv" > "$results/stages.csv.tmp"
   mv "$results/stages.csv.tmp" "$results/stages.csv"
@@ -124,7 +126,7 @@ for suite in paper wide; do
   begin "generate $suite suite"
   "$scen" generate --suite "$root/configs/scenarios/$suite.yaml" --out "$work/scenarios/$suite" \
     --jobs "$jobs" ${limit:+--limit "$limit"} --quiet >&2
-  end
+  [ -n "$redo" ] || end
 done
 
 for suite in paper wide; do
