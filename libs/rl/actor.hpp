@@ -13,8 +13,9 @@
 // our IDM there instead (through the AVs' safety layer, zero residual) measured +7.7 % CO2 and
 // −47 % throughput against IDM on 60 training approaches at 100 % (the nominal: −0.1 %, −0.9 %),
 // the loss on approaches with two or three lanes (throughput −38 % to −87 %; one lane: −4 % to
-// +0.4 %), where a commanded AV apparently never opens the gap a lane-changer waits for. So an untrained MRTL policy is exactly
-// the nominal one, and the residual acts where the nominal commands.
+// +0.4 %), where a commanded AV apparently never opens the gap a lane-changer waits for. So an
+// untrained MRTL policy is exactly the nominal one, and the residual acts where the nominal
+// commands.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
