@@ -40,7 +40,11 @@ fi
 subset="$(dirname "$catalog")/selection-$(basename "$run_dir").csv"
 python3 - "$catalog" "$subset" "$penetration" <<'PY'
 import csv, sys
-source, subset, penetration = sys.argv[1], sys.argv[2], float(sys.argv[3])
+source, subset = sys.argv[1], sys.argv[2]
+try:
+    penetration = float(sys.argv[3])
+except ValueError:
+    sys.exit(f"select_policy: penetration '{sys.argv[3]}' is not a number (e.g. 0.2 or 1)")
 with open(source, newline="") as f:
     reader = csv.DictReader(f)
     rows = [r for r in reader if r["split"] == "train" and float(r["penetration"]) == penetration]
