@@ -13,8 +13,9 @@
 // our IDM there instead (through the AVs' safety layer, zero residual) measured +7.7 % CO2 and
 // −47 % throughput against IDM on 60 training approaches at 100 % (the nominal: −0.1 %, −0.9 %),
 // the loss on approaches with two or three lanes (throughput −38 % to −87 %; one lane: −4 % to
-// +0.4 %), where a commanded AV apparently never opens the gap a lane-changer waits for. So an
-// untrained MRTL policy is exactly the nominal one, and the residual acts where the nominal
+// +0.4 %), where commanded AVs do not open the gap a lane-changer waits for (seen over TraCI: a
+// vehicle bound for the left-turn lane stood 250 s at its lane's end, holding up the lane). So
+// an untrained MRTL policy is exactly the nominal one, and the residual acts where the nominal
 // commands.
 #include <Eigen/Core>
 #include <optional>
