@@ -29,10 +29,11 @@ candidates=()
 for snapshot in "$run_dir"/snapshots/iter-*.eco; do
   [ -e "$snapshot" ] && candidates+=("$snapshot")
 done
+# A policy file's iteration, from its header line (libs/learn/policy_file.hpp).
+version_of() { head -c 4096 "$1" | sed -n 2p | grep -o '"policy_version":[0-9]*'; }
 # The final policy, unless the last snapshot is that same iteration.
-last="${candidates[${#candidates[@]}-1]:-}"
-if [ -z "$last" ] || [ "$(head -c 4096 "$last" | sed -n 2p | grep -o '"policy_version":[0-9]*')" != \
-  "$(head -c 4096 "$run_dir/policy.eco" | sed -n 2p | grep -o '"policy_version":[0-9]*')" ]; then
+if [ ${#candidates[@]} -eq 0 ] ||
+  [ "$(version_of "${candidates[${#candidates[@]}-1]}")" != "$(version_of "$run_dir/policy.eco")" ]; then
   candidates+=("$run_dir/policy.eco")
 fi
 
