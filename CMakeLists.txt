@@ -36,6 +36,11 @@ find_path(SUMO_INCLUDE_DIR libsumo/libsumo.h REQUIRED)
 add_library(sumo::libsumo UNKNOWN IMPORTED)
 set_target_properties(sumo::libsumo PROPERTIES IMPORTED_LOCATION "${SUMOCPP_LIBRARY}"
                                                INTERFACE_INCLUDE_DIRECTORIES "${SUMO_INCLUDE_DIR}")
+# The same API over TraCI, for driving sumo-gui (eco-simulator --gui).
+find_library(TRACICPP_LIBRARY tracicpp REQUIRED)
+add_library(sumo::libtraci UNKNOWN IMPORTED)
+set_target_properties(sumo::libtraci PROPERTIES IMPORTED_LOCATION "${TRACICPP_LIBRARY}"
+                                                INTERFACE_INCLUDE_DIRECTORIES "${SUMO_INCLUDE_DIR}")
 
 add_subdirectory(idl)
 add_subdirectory(libs)

@@ -30,6 +30,7 @@ jobs="${ECO_JOBS:-$(nproc)}"
 packages=(
   build-essential cmake ninja-build pkg-config clang-format clang libclang-rt-14-dev
   sumo sumo-tools
+  xvfb x11-utils  # sumo-gui on a virtual display: the eco-simulator --gui test
   libfastrtps-dev fastddsgen fastdds-tools
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsqlite3-dev
   libgtest-dev libgmock-dev libbenchmark-dev

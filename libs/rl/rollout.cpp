@@ -1,11 +1,10 @@
 #include "rl/rollout.hpp"
 
-#include <libsumo/libsumo.h>
-
 #include <set>
 
 #include "rl/observation.hpp"
 #include "sumo/policy_controller.hpp"
+#include "sumo/sumo_api.hpp"
 
 namespace eco::rl {
 double step_reward(const RewardWeights& w, double v, double co2) {
@@ -63,7 +62,7 @@ void RolloutCollector::before_step(double /*time_s*/) {
   if (ids.empty()) return;
 
   const auto spat = lights_.spat(tick_++);
-  const double now = libsumo::Simulation::getTime();
+  const double now = sumo::api().simulation.getTime();
   pending_.clear();
   for (const auto& id : ids) {
     const control::Perception p = sumo::perceive_with_spat(id, spat, now);
@@ -98,21 +97,21 @@ void RolloutCollector::before_step(double /*time_s*/) {
 std::size_t RolloutCollector::emission_group(const std::string& id) {
   const auto it = emission_group_of_.find(id);
   if (it != emission_group_of_.end()) return it->second;
-  const std::size_t g = emissions_.group_of(libsumo::Vehicle::getTypeID(id));
+  const std::size_t g = emissions_.group_of(sumo::api().vehicle.getTypeID(id));
   emission_group_of_.emplace(id, g);
   return g;
 }
 
 std::vector<double> RolloutCollector::step_rewards(const std::vector<std::string>& ids,
                                                    const std::vector<double>& fallback_speed) {
-  using libsumo::Vehicle;
+  const auto& vehicle = sumo::api().vehicle;
   emission_batch_.clear();
   std::vector<double> speed(fallback_speed);
   for (std::size_t i = 0; i < ids.size(); ++i) {
     // A vehicle that left the network within the step keeps its speed and emits nothing more.
     try {
-      speed[i] = Vehicle::getSpeed(ids[i]);
-      emission_batch_.add(emission_group(ids[i]), i, speed[i], Vehicle::getAcceleration(ids[i]),
+      speed[i] = vehicle.getSpeed(ids[i]);
+      emission_batch_.add(emission_group(ids[i]), i, speed[i], vehicle.getAcceleration(ids[i]),
                           0.0);
     } catch (const libsumo::TraCIException&) {
     }
@@ -142,13 +141,13 @@ void RolloutCollector::after_step() {
     for (std::size_t i = 0; i < ids.size(); ++i) {
       std::string lane;
       try {
-        lane = libsumo::Vehicle::getLaneID(ids[i]);
+        lane = sumo::api().vehicle.getLaneID(ids[i]);
       } catch (const libsumo::TraCIException&) {
         continue;  // left the network: its own reward stands
       }
       auto it = lane_mean.find(lane);
       if (it == lane_mean.end()) {
-        const std::vector<std::string> on_lane = libsumo::Lane::getLastStepVehicleIDs(lane);
+        const std::vector<std::string> on_lane = sumo::api().lane.getLastStepVehicleIDs(lane);
         const std::vector<double> r = step_rewards(on_lane, std::vector<double>(on_lane.size()));
         double sum = 0.0;
         for (const double x : r) sum += x;
@@ -167,7 +166,7 @@ void RolloutCollector::after_step() {
 
 learn::RolloutBatch RolloutCollector::finish() {
   const auto spat = lights_loaded_ ? lights_.spat(tick_) : std::map<std::string, spat::SpatFrame>{};
-  const double now = libsumo::Simulation::getTime();
+  const double now = sumo::api().simulation.getTime();
   std::vector<std::string> ids;
   for (const auto& [id, o] : open_) ids.push_back(id);
   for (const auto& id : ids) {

@@ -1,47 +1,46 @@
 #include "sumo/av_fleet.hpp"
 
-#include <libsumo/libsumo.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include "sumo/sumo_api.hpp"
 
 namespace eco::sumo {
 
 LocalPerception perceive(const std::string& id) {
-  using libsumo::Vehicle;
+  const auto& vehicle = api().vehicle;
   LocalPerception out;
   out.vehicle_id = id;
   control::Perception& p = out.perception;
-  p.speed_m_s = Vehicle::getSpeed(id);
-  p.accel_m_s2 = Vehicle::getAcceleration(id);
-  p.speed_limit_m_s = Vehicle::getAllowedSpeed(id);
-  p.lane_index = Vehicle::getLaneIndex(id);
-  const std::string lane = Vehicle::getLaneID(id);
-  p.lane_length_m = libsumo::Lane::getLength(lane);
-  for (const auto& best : Vehicle::getBestLanes(id)) {
+  p.speed_m_s = vehicle.getSpeed(id);
+  p.accel_m_s2 = vehicle.getAcceleration(id);
+  p.speed_limit_m_s = vehicle.getAllowedSpeed(id);
+  p.lane_index = vehicle.getLaneIndex(id);
+  const std::string lane = vehicle.getLaneID(id);
+  p.lane_length_m = api().lane.getLength(lane);
+  for (const auto& best : vehicle.getBestLanes(id)) {
     if (best.laneID == lane) p.needs_lane_change = best.bestLaneOffset != 0;
   }
   // TraCI measures the leader distance from the ego's front plus its minGap: add it back for
   // the bumper-to-bumper gap the controllers reason with.
-  const auto leader = Vehicle::getLeader(id, 250.0);
+  const auto leader = vehicle.getLeader(id, 250.0);
   if (!leader.first.empty()) {
     p.leader =
-        control::Neighbour{leader.second + Vehicle::getMinGap(id), Vehicle::getSpeed(leader.first)};
+        control::Neighbour{leader.second + vehicle.getMinGap(id), vehicle.getSpeed(leader.first)};
   }
   // Followers' distances are measured from their front plus their minGap.
-  const auto follower = Vehicle::getFollower(id, 250.0);
+  const auto follower = vehicle.getFollower(id, 250.0);
   if (!follower.first.empty() && follower.second >= 0.0) {
-    p.follower = control::Neighbour{follower.second + Vehicle::getMinGap(follower.first),
-                                    Vehicle::getSpeed(follower.first)};
+    p.follower = control::Neighbour{follower.second + vehicle.getMinGap(follower.first),
+                                    vehicle.getSpeed(follower.first)};
   }
   // Adjacent lanes: getNeighbors' mode bit 0 picks left (1) or right (0), bit 1 leaders (2) or
   // followers (0); the closest one of each counts.
   const auto nearest = [&](int mode, bool leaders) -> std::optional<control::Neighbour> {
     std::optional<control::Neighbour> best;
-    for (const auto& [other, gap] : Vehicle::getNeighbors(id, mode)) {
-      const double bumper = gap + Vehicle::getMinGap(leaders ? id : other);
-      if (!best || bumper < best->gap_m)
-        best = control::Neighbour{bumper, Vehicle::getSpeed(other)};
+    for (const auto& [other, gap] : vehicle.getNeighbors(id, mode)) {
+      const double bumper = gap + vehicle.getMinGap(leaders ? id : other);
+      if (!best || bumper < best->gap_m) best = control::Neighbour{bumper, vehicle.getSpeed(other)};
     }
     return best;
   };
@@ -49,7 +48,7 @@ LocalPerception perceive(const std::string& id) {
   p.left_follower = nearest(0b01, false);
   p.right_leader = nearest(0b10, true);
   p.right_follower = nearest(0b00, false);
-  const auto next = Vehicle::getNextTLS(id);
+  const auto next = vehicle.getNextTLS(id);
   if (!next.empty()) {
     p.distance_to_stop_line_m = next.front().dist;
     out.intersection_id = next.front().id;
@@ -72,13 +71,13 @@ AvFleet::AvFleet(std::string av_type, double step_s, control::SafeFollowing safe
     : av_type_(std::move(av_type)), step_s_(step_s), safety_(safety) {}
 
 std::vector<std::string> AvFleet::controllable() {
-  using libsumo::Vehicle;
+  const auto& vehicle = api().vehicle;
   std::vector<std::string> out;
-  for (const auto& id : Vehicle::getIDList()) {
-    if (released_.contains(id) || Vehicle::getTypeID(id) != av_type_) continue;
-    const auto next = Vehicle::getNextTLS(id);
+  for (const auto& id : vehicle.getIDList()) {
+    if (released_.contains(id) || vehicle.getTypeID(id) != av_type_) continue;
+    const auto next = vehicle.getNextTLS(id);
     if (next.empty()) {
-      Vehicle::setSpeed(id, -1.0);
+      vehicle.setSpeed(id, -1.0);
       set_speed_mode(id, kDriverModelSpeedMode);
       speed_mode_.erase(id);
       yielding_.erase(id);
@@ -98,9 +97,9 @@ std::vector<std::string> AvFleet::controllable() {
 
 void AvFleet::apply(const std::string& id, const control::Perception& perception,
                     std::optional<double> accel) {
-  using libsumo::Vehicle;
+  const auto& vehicle = api().vehicle;
   if (!accel) {
-    Vehicle::setSpeed(id, -1.0);
+    vehicle.setSpeed(id, -1.0);
     set_speed_mode(id, kDriverModelSpeedMode);
     return;
   }
@@ -108,14 +107,14 @@ void AvFleet::apply(const std::string& id, const control::Perception& perception
   accel = control::keep_safe_speed(*accel, perception, safety_, step_s_);
   set_speed_mode(id, yielding_.contains(id) ? kDriverModelSpeedMode : kCommandedSpeedMode);
   const double speed = std::max(0.0, perception.speed_m_s + *accel * step_s_);
-  Vehicle::setSpeed(id, speed);
+  vehicle.setSpeed(id, speed);
   commanded_.emplace_back(id, speed);
 }
 
 void AvFleet::set_speed_mode(const std::string& id, int mode) {
   const auto [it, added] = speed_mode_.try_emplace(id, kDriverModelSpeedMode);
   if (it->second == mode) return;
-  libsumo::Vehicle::setSpeedMode(id, mode);
+  api().vehicle.setSpeedMode(id, mode);
   it->second = mode;
 }
 
@@ -124,7 +123,7 @@ void AvFleet::settle() {
   constexpr double kTolerance_m_s = 0.01;
   for (const auto& [id, speed] : commanded_) {
     try {
-      if (std::abs(libsumo::Vehicle::getSpeed(id) - speed) > kTolerance_m_s) ++limited_;
+      if (std::abs(api().vehicle.getSpeed(id) - speed) > kTolerance_m_s) ++limited_;
     } catch (const libsumo::TraCIException&) {
       // Left the network within the step.
     }

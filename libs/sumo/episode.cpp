@@ -1,13 +1,12 @@
 #include "sumo/episode.hpp"
 
-#include <libsumo/libsumo.h>
-
 #include <chrono>
 #include <cmath>
 #include <unordered_map>
 
 #include "scenario/generator.hpp"
 #include "sumo/safety_monitor.hpp"
+#include "sumo/sumo_api.hpp"
 
 namespace eco::sumo {
 namespace {
@@ -59,8 +58,8 @@ EpisodeRunner::EpisodeRunner(Simulation& simulation, emissions::FleetEmissions& 
     : simulation_(simulation), emissions_(emissions) {}
 
 EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controller) {
-  using libsumo::Simulation;
-  using libsumo::Vehicle;
+  const auto& simulation = api().simulation;
+  const auto& vehicle = api().vehicle;
   const auto start = std::chrono::steady_clock::now();
   simulation_.load(episode_options(spec));
 
@@ -84,22 +83,22 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
     const bool controlled = controller != nullptr && measured;
     if (controlled) controller->before_step(upcoming);
     if (measured) safety.before_step();
-    Simulation::step();
+    simulation.step();
     if (measured) safety.after_step();
     if (controlled) controller->after_step();
-    const double now = Simulation::getTime() - dt;
+    const double now = simulation.getTime() - dt;
     ++result.steps;
-    result.vehicle_updates += Vehicle::getIDCount();
-    result.collisions += Simulation::getCollidingVehiclesNumber();
+    result.vehicle_updates += vehicle.getIDCount();
+    result.collisions += simulation.getCollidingVehiclesNumber();
 
-    for (const auto& id : Simulation::getDepartedIDList()) {
-      if (!spec.approach_edge.empty() && Vehicle::getRoadID(id) != spec.approach_edge) continue;
+    for (const auto& id : simulation.getDepartedIDList()) {
+      if (!spec.approach_edge.empty() && vehicle.getRoadID(id) != spec.approach_edge) continue;
       slot[id] = active.size();
       active.push_back(
-          {id, emissions_.group_of(Vehicle::getTypeID(id)), now + 0.5 * dt >= timing.warmup_s});
+          {id, emissions_.group_of(vehicle.getTypeID(id)), now + 0.5 * dt >= timing.warmup_s});
       recorder.depart(id, now);
     }
-    for (const auto& id : Simulation::getArrivedIDList()) {
+    for (const auto& id : simulation.getArrivedIDList()) {
       const auto it = slot.find(id);
       if (it == slot.end()) continue;
       const std::size_t i = it->second;
@@ -117,21 +116,21 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
     for (std::size_t i = 0; i < active.size(); ++i) {
       Tracked& v = active[i];
       if (!v.crossed && !spec.approach_edge.empty() &&
-          Vehicle::getRoadID(v.id) != spec.approach_edge) {
+          vehicle.getRoadID(v.id) != spec.approach_edge) {
         v.crossed = true;
         recorder.cross_stop_line(v.id, now);
       }
       if (v.counted) {
-        v.speed_m_s = Vehicle::getSpeed(v.id);
+        v.speed_m_s = vehicle.getSpeed(v.id);
         mix(result.trajectory_digest, v.id.data(), v.id.size());
         mix(result.trajectory_digest, &v.speed_m_s, sizeof v.speed_m_s);
-        batch.add(v.emission_group, i, v.speed_m_s, Vehicle::getAcceleration(v.id), 0.0);
+        batch.add(v.emission_group, i, v.speed_m_s, vehicle.getAcceleration(v.id), 0.0);
       }
     }
     batch.evaluate();
     for (const auto& e : batch.results()) {
       const Tracked& v = active[e.vehicle];
-      recorder.sample(v.id, dt, {v.speed_m_s, e.co2_g_per_s, Vehicle::getCO2Emission(v.id)});
+      recorder.sample(v.id, dt, {v.speed_m_s, e.co2_g_per_s, vehicle.getCO2Emission(v.id)});
     }
     if (spec.on_step && !spec.on_step()) break;
   }

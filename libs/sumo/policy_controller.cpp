@@ -1,6 +1,6 @@
 #include "sumo/policy_controller.hpp"
 
-#include <libsumo/libsumo.h>
+#include "sumo/sumo_api.hpp"
 
 namespace eco::sumo {
 
@@ -37,7 +37,7 @@ void PolicyController::before_step(double /*time_s*/) {
   ++step_;
   if (ids.empty()) return;
   const auto spat = spat_link_ ? spat_link_->received() : lights_.spat(tick_++);
-  const double now = libsumo::Simulation::getTime();
+  const double now = api().simulation.getTime();
   for (const auto& id : ids) {
     const control::Perception p = perceive_with_spat(id, spat, now);
     fleet_.apply(id, p, policy_.acceleration(p));

@@ -1,8 +1,8 @@
 #include "sumo/safety_monitor.hpp"
 
-#include <libsumo/libsumo.h>
-
 #include <stdexcept>
+
+#include "sumo/sumo_api.hpp"
 
 namespace eco::sumo {
 namespace {
@@ -19,12 +19,12 @@ SafetyMonitor::SafetyMonitor(double emergency_decel_m_s2)
 }
 
 void SafetyMonitor::load() {
-  using libsumo::TrafficLight;
+  const auto& lights = api().trafficlight;
   links_.clear();
   states_.clear();
-  for (const auto& tls : TrafficLight::getIDList()) {
-    states_.emplace_back(tls, TrafficLight::getRedYellowGreenState(tls));
-    const auto controlled = TrafficLight::getControlledLinks(tls);
+  for (const auto& tls : lights.getIDList()) {
+    states_.emplace_back(tls, lights.getRedYellowGreenState(tls));
+    const auto controlled = lights.getControlledLinks(tls);
     for (std::size_t i = 0; i < controlled.size(); ++i) {
       for (const auto& link : controlled[i]) {
         links_.push_back({tls, i, link.fromLane, link.viaLane, link.toLane, {}, false});
@@ -44,19 +44,19 @@ void SafetyMonitor::before_step() {
   for (Link& link : links_) {
     link.red_before = is_red(link.tls, link.index);
     link.approaching.clear();
-    if (link.red_before) link.approaching = libsumo::Lane::getLastStepVehicleIDs(link.from_lane);
+    if (link.red_before) link.approaching = api().lane.getLastStepVehicleIDs(link.from_lane);
   }
 }
 
 void SafetyMonitor::after_step() {
-  using libsumo::Vehicle;
-  for (auto& [tls, state] : states_) state = libsumo::TrafficLight::getRedYellowGreenState(tls);
+  const auto& vehicle = api().vehicle;
+  for (auto& [tls, state] : states_) state = api().trafficlight.getRedYellowGreenState(tls);
   for (const Link& link : links_) {
     if (!link.red_before || !is_red(link.tls, link.index)) continue;
     for (const auto& id : link.approaching) {
       std::string lane;
       try {
-        lane = Vehicle::getLaneID(id);
+        lane = vehicle.getLaneID(id);
       } catch (const libsumo::TraCIException&) {
         continue;  // left the network within the step
       }
@@ -64,8 +64,8 @@ void SafetyMonitor::after_step() {
     }
   }
   std::unordered_set<std::string> braking;
-  for (const auto& id : Vehicle::getIDList()) {
-    if (Vehicle::getAcceleration(id) >= -emergency_decel_m_s2_) continue;
+  for (const auto& id : vehicle.getIDList()) {
+    if (vehicle.getAcceleration(id) >= -emergency_decel_m_s2_) continue;
     if (!braking_.contains(id)) ++counts_.emergency_brakes;
     braking.insert(id);
   }

@@ -34,6 +34,7 @@ struct Request {
   int deadline_ms = -1;
   int seed = 0;
   double realtime = -1.0;  // from the config unless given
+  bool gui = false;
 };
 
 eco::scenario::ScenarioEntry resolve(const Request& r,
@@ -80,6 +81,8 @@ int run(const Request& r) {
                              ": warm-up + horizon exceed the scenario's demand");
   }
 
+  eco::sumo::Simulation simulation(r.gui ? eco::sumo::Backend::gui
+                                         : eco::sumo::Backend::in_process);
   eco::service::install_stop_handlers();
   eco::service::HealthFile health(r.health_file);
   health.beat("starting");
@@ -93,7 +96,6 @@ int run(const Request& r) {
   lockstep.wait_for_policy();
 
   auto emissions = eco::emissions::FleetEmissions::from_config(config.evaluation.fleet_config);
-  eco::sumo::Simulation simulation;
   eco::sumo::EpisodeRunner runner(simulation, emissions);
   eco::sumo::EpisodeSpec spec{entry.net_file, entry.route_file, entry.approach_edge,
                               r.seed,         timing,           {}};
@@ -160,6 +162,9 @@ int main(int argc, char** argv) {
   app.add_option("--realtime", r.realtime,
                  "Pace to this many times real time (0: as fast as possible)")
       ->check(CLI::Range(0.0, 1000.0));
+  app.add_flag("--gui", r.gui,
+               "Show the simulation in sumo-gui (needs an X display; driven over TraCI, so "
+               "slower: pair it with --realtime 1 to watch)");
   app.add_option("--profiles", r.profiles, "Fast DDS XML profiles (overrides the config)");
   app.add_option("--domain", r.domain, "DDS domain (overrides the config)")
       ->check(CLI::Range(0, 232));

@@ -1,7 +1,5 @@
 #include "simulator_node.hpp"
 
-#include <libsumo/libsumo.h>
-
 #include <chrono>
 #include <iostream>
 #include <set>
@@ -10,6 +8,7 @@
 #include "dds/topics.hpp"
 #include "scenario/routes.hpp"
 #include "service/service_config.hpp"
+#include "sumo/sumo_api.hpp"
 #include "v2x/convert.hpp"
 
 namespace eco::simulator {
@@ -90,22 +89,22 @@ void DdsLockstep::wait_for_policy() {
 // MAP: every signal-controlled lane with its length, speed limit and signal groups, once per
 // episode (transient-local, so a late joiner still gets it).
 void DdsLockstep::publish_maps() {
-  using libsumo::TrafficLight;
-  for (const auto& id : TrafficLight::getIDList()) {
+  const auto& lights = sumo::api().trafficlight;
+  for (const auto& id : lights.getIDList()) {
     eco_msgs::v2x::IntersectionMap map;
     map.intersection_id(id);
     map.revision(1);
     std::map<std::string, std::vector<uint16_t>> groups;
-    const auto links = TrafficLight::getControlledLinks(id);
+    const auto links = lights.getControlledLinks(id);
     for (std::size_t i = 0; i < links.size(); ++i) {
       for (const auto& link : links[i]) groups[link.fromLane].push_back(static_cast<uint16_t>(i));
     }
     for (const auto& [lane, indices] : groups) {
       eco_msgs::v2x::LaneDescription d;
       d.lane_id(lane);
-      d.approach_edge(libsumo::Lane::getEdgeID(lane));
-      d.length_m(libsumo::Lane::getLength(lane));
-      d.speed_limit_m_s(libsumo::Lane::getMaxSpeed(lane));
+      d.approach_edge(sumo::api().lane.getEdgeID(lane));
+      d.length_m(sumo::api().lane.getLength(lane));
+      d.speed_limit_m_s(sumo::api().lane.getMaxSpeed(lane));
       const std::size_t n = std::min<std::size_t>(indices.size(), 8);  // the IDL's bound
       d.signal_groups().assign(indices.begin(), indices.begin() + static_cast<long>(n));
       map.lanes().push_back(d);
@@ -117,7 +116,7 @@ void DdsLockstep::publish_maps() {
 // The signal states of the coming tick, from which eco-spat computes its SPaT.
 void DdsLockstep::publish_signals() {
   if (signals_sent_ == tick_) return;
-  const double now = libsumo::Simulation::getTime();
+  const double now = sumo::api().simulation.getTime();
   for (const auto& [id, state] : lights_.states())
     signals_.write(v2x::to_message(state, tick_, now));
   signals_sent_ = tick_;
@@ -135,7 +134,7 @@ void DdsLockstep::after_step() {
 // states, if not out yet): the vehicle states, for the monitor only, are written while the
 // policies decide. The clock closes the tick for the monitor.
 void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, double now) {
-  using libsumo::Vehicle;
+  const auto& vehicle = sumo::api().vehicle;
   publish_signals();
   if (!avs.empty())
     perception_.write(v2x::to_message(avs, {kSimulationId, episode_id_, tick_, now}));
@@ -143,21 +142,21 @@ void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, do
   // volatile: without a reader (an evaluation through the deployment has no monitor) there is no
   // one to tell.
   if (states_.matched() > 0) {
-    for (const auto& id : Vehicle::getIDList()) {
+    for (const auto& id : vehicle.getIDList()) {
       eco_msgs::v2x::VehicleState s;
       s.vehicle_id(id);
       s.tick(tick_);
       s.time_s(now);
-      s.vehicle_type(Vehicle::getTypeID(id));
+      s.vehicle_type(vehicle.getTypeID(id));
       s.is_av(s.vehicle_type() == config_.av_type);
-      s.lane_id(Vehicle::getLaneID(id));
-      s.lane_position_m(Vehicle::getLanePosition(id));
-      s.speed_m_s(Vehicle::getSpeed(id));
-      s.accel_m_s2(Vehicle::getAcceleration(id));
-      const auto pos = Vehicle::getPosition(id);
+      s.lane_id(vehicle.getLaneID(id));
+      s.lane_position_m(vehicle.getLanePosition(id));
+      s.speed_m_s(vehicle.getSpeed(id));
+      s.accel_m_s2(vehicle.getAcceleration(id));
+      const auto pos = vehicle.getPosition(id, false);
       s.x_m(pos.x);
       s.y_m(pos.y);
-      s.sumo_co2_mg_per_s(Vehicle::getCO2Emission(id));
+      s.sumo_co2_mg_per_s(vehicle.getCO2Emission(id));
       states_.write(s);
     }
   }
@@ -232,7 +231,7 @@ void DdsLockstep::before_step(double /*time_s*/) {
   }
   policies_.update(commands_.matched());
   spat_service_.update(signals_.matched());
-  const double now = libsumo::Simulation::getTime();
+  const double now = sumo::api().simulation.getTime();
   std::vector<sumo::LocalPerception> avs;
   for (const auto& id : fleet_.controllable()) avs.push_back(sumo::perceive(id));
   publish_tick(avs, now);

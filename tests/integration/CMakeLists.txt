@@ -10,6 +10,9 @@ gtest_discover_tests(episode_test PROPERTIES LABELS integration DISCOVERY_TIMEOU
 add_test(NAME dds_deployment
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_deployment.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(dds_deployment PROPERTIES LABELS integration TIMEOUT 600)
+add_test(NAME simulator_gui
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simulator_gui.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(simulator_gui PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME chaos COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chaos.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(chaos PROPERTIES LABELS integration TIMEOUT 600)
 

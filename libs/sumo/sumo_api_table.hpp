@@ -1,0 +1,69 @@
+#pragma once
+// Fills a SumoApi from one of SUMO's two libraries. Included by one source file per library, after
+// that library's header: the classes are its Simulation, Vehicle, TrafficLight and Lane.
+#include "sumo/sumo_api.hpp"
+
+namespace eco::sumo::detail {
+
+// The two tables (libsumo_api.cpp, libtraci_api.cpp).
+const SumoApi& libsumo_api();
+const SumoApi& libtraci_api();
+
+template <class Simulation, class Vehicle, class TrafficLight, class Lane>
+SumoApi make_api() {
+  return SumoApi{
+      .simulation = {
+          .start = [](const std::vector<std::string>& command) { Simulation::start(command); },
+          .load = &Simulation::load,
+          .close = [] { Simulation::close(); },
+          .step = [] { Simulation::step(); },
+          .getTime = &Simulation::getTime,
+          .getDepartedIDList = &Simulation::getDepartedIDList,
+          .getArrivedIDList = &Simulation::getArrivedIDList,
+          .getCollidingVehiclesNumber = &Simulation::getCollidingVehiclesNumber,
+      },
+      .vehicle =
+          {
+              .getIDList = &Vehicle::getIDList,
+              .getIDCount = &Vehicle::getIDCount,
+              .getSpeed = &Vehicle::getSpeed,
+              .getAcceleration = &Vehicle::getAcceleration,
+              .getAllowedSpeed = &Vehicle::getAllowedSpeed,
+              .getLanePosition = &Vehicle::getLanePosition,
+              .getPosition = &Vehicle::getPosition,
+              .getRoadID = &Vehicle::getRoadID,
+              .getLaneID = &Vehicle::getLaneID,
+              .getLaneIndex = &Vehicle::getLaneIndex,
+              .getTypeID = &Vehicle::getTypeID,
+              .getMinGap = &Vehicle::getMinGap,
+              .getCO2Emission = &Vehicle::getCO2Emission,
+              .getLeader = &Vehicle::getLeader,
+              .getFollower = &Vehicle::getFollower,
+              .getNeighbors = &Vehicle::getNeighbors,
+              .getBestLanes = &Vehicle::getBestLanes,
+              .getNextTLS = &Vehicle::getNextTLS,
+              .setSpeed = &Vehicle::setSpeed,
+              .setSpeedMode = &Vehicle::setSpeedMode,
+          },
+      .trafficlight =
+          {
+              .getIDList = &TrafficLight::getIDList,
+              .getProgram = &TrafficLight::getProgram,
+              .getAllProgramLogics = &TrafficLight::getAllProgramLogics,
+              .getPhase = &TrafficLight::getPhase,
+              .getNextSwitch = &TrafficLight::getNextSwitch,
+              .getRedYellowGreenState = &TrafficLight::getRedYellowGreenState,
+              .setRedYellowGreenState = &TrafficLight::setRedYellowGreenState,
+              .getControlledLinks = &TrafficLight::getControlledLinks,
+          },
+      .lane =
+          {
+              .getEdgeID = &Lane::getEdgeID,
+              .getLength = &Lane::getLength,
+              .getMaxSpeed = &Lane::getMaxSpeed,
+              .getLastStepVehicleIDs = &Lane::getLastStepVehicleIDs,
+          },
+  };
+}
+
+}  // namespace eco::sumo::detail
