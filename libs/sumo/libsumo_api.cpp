@@ -6,9 +6,7 @@
 namespace eco::sumo::detail {
 
 const SumoApi& libsumo_api() {
-  static const SumoApi api =
-      make_api<libsumo::Simulation, libsumo::Vehicle, libsumo::TrafficLight, libsumo::Lane>();
-  return api;
+  return table_of<libsumo::Simulation, libsumo::Vehicle, libsumo::TrafficLight, libsumo::Lane>();
 }
 
 }  // namespace eco::sumo::detail

@@ -8,9 +8,8 @@
 namespace eco::sumo::detail {
 
 const SumoApi& libtraci_api() {
-  static const SumoApi api =
-      make_api<libtraci::Simulation, libtraci::Vehicle, libtraci::TrafficLight, libtraci::Lane>();
-  return api;
+  return table_of<libtraci::Simulation, libtraci::Vehicle, libtraci::TrafficLight,
+                  libtraci::Lane>();
 }
 
 }  // namespace eco::sumo::detail

@@ -9,9 +9,10 @@ namespace eco::sumo::detail {
 const SumoApi& libsumo_api();
 const SumoApi& libtraci_api();
 
+// One table per library, made on first use.
 template <class Simulation, class Vehicle, class TrafficLight, class Lane>
-SumoApi make_api() {
-  return SumoApi{
+const SumoApi& table_of() {
+  static const SumoApi table{
       .simulation = {
           .start = [](const std::vector<std::string>& command) { Simulation::start(command); },
           .load = &Simulation::load,
@@ -64,6 +65,7 @@ SumoApi make_api() {
               .getLastStepVehicleIDs = &Lane::getLastStepVehicleIDs,
           },
   };
+  return table;
 }
 
 }  // namespace eco::sumo::detail
