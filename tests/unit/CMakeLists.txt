@@ -26,6 +26,7 @@ eco_unit_test(learn_test
           learn/ppo_trainer_test.cpp learn/rollout_batch_test.cpp
   LIBS eco_learn ZLIB::ZLIB)
 eco_unit_test(rl_test SOURCES rl_test.cpp LIBS eco_rl)
+eco_unit_test(sumo_simulation_test SOURCES sumo_simulation_test.cpp LIBS eco_sumo)
 eco_unit_test(training_test SOURCES training_test.cpp LIBS eco_training)
 eco_unit_test(dashboard_test SOURCES dashboard_test.cpp LIBS eco_dashboard)
 eco_unit_test(report_test SOURCES report_test.cpp LIBS eco_report)
