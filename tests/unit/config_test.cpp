@@ -5,18 +5,12 @@
 #include <fstream>
 
 #include "config/yaml_section.hpp"
+#include "test_support.hpp"
 
 namespace eco::config {
 namespace {
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string message_of(const std::function<void()>& f) { return test::error_of<ConfigError>(f); }
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

@@ -14,6 +14,7 @@
 #include "dds/enclave_check.hpp"
 #include "dds/error.hpp"
 #include "dds/security.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using eco::dds::check_enclave;
@@ -77,15 +78,18 @@ TEST(EnclaveOf, ServiceNameWithoutPrefixAndInstance) {
 }
 
 TEST(KeystoreFromEnvironment, UnsetOrEmptyIsOpenMode) {
-  ::unsetenv(eco::dds::kKeystoreVariable);
-  EXPECT_FALSE(eco::dds::keystore_from_environment());
-  ::setenv(eco::dds::kKeystoreVariable, "", 1);
-  EXPECT_FALSE(eco::dds::keystore_from_environment());
-  ::setenv(eco::dds::kKeystoreVariable, "some/keystore", 1);
+  {
+    eco::test::ScopedEnvironment unset(eco::dds::kKeystoreVariable, nullptr);
+    EXPECT_FALSE(eco::dds::keystore_from_environment());
+  }
+  {
+    eco::test::ScopedEnvironment empty(eco::dds::kKeystoreVariable, "");
+    EXPECT_FALSE(eco::dds::keystore_from_environment());
+  }
+  eco::test::ScopedEnvironment set(eco::dds::kKeystoreVariable, "some/keystore");
   const auto k = eco::dds::keystore_from_environment();
   ASSERT_TRUE(k);
   EXPECT_EQ(*k, fs::absolute("some/keystore"));
-  ::unsetenv(eco::dds::kKeystoreVariable);
 }
 
 TEST_F(KeystoreTest, EveryServiceHasAnEnclaveThatChecksOut) {

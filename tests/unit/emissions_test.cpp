@@ -26,6 +26,7 @@
 #include "emissions/model_location.hpp"
 #include "emissions/neural_moves.hpp"
 #include "emissions/vehicle_class.hpp"
+#include "test_support.hpp"
 
 namespace eco::emissions {
 namespace {
@@ -610,29 +611,7 @@ TEST(VehicleClass, RefusesBadSpecs) {
 
 // ---------------------------------------------------------------- model location and fleet
 
-// Sets an environment variable for one test and puts the old value back.
-class ScopedEnvironment {
- public:
-  ScopedEnvironment(const char* name, const char* value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    if (value) {
-      ::setenv(name, value, 1);
-    } else {
-      ::unsetenv(name);
-    }
-  }
-  ~ScopedEnvironment() {
-    if (old_) {
-      ::setenv(name_, old_->c_str(), 1);
-    } else {
-      ::unsetenv(name_);
-    }
-  }
-
- private:
-  const char* name_;
-  std::optional<std::string> old_;
-};
+using eco::test::ScopedEnvironment;
 
 TEST(ModelLocation, EnvironmentOverridesTheCompiledDefault) {
   {

@@ -11,6 +11,7 @@
 #include "report/safety.hpp"
 #include "report/statistics.hpp"
 #include "report/table1.hpp"
+#include "test_support.hpp"
 
 namespace eco::report {
 namespace {
@@ -166,14 +167,7 @@ TEST(ReportTable, CellsCarryBothFormsAndThePapersNumbers) {
   EXPECT_NE(csv.find("all,neuralmoves,mtl,0.2,co2,not_evaluated"), std::string::npos) << csv;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using eco::test::error_of;
 
 TEST(ReportInput, RefusesMissingColumns) {
   const auto file =

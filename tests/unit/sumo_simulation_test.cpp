@@ -1,52 +1,18 @@
 // The GUI backend's checks, made before anything is started: no SUMO runs in these tests.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "sumo/simulation.hpp"
+#include "test_support.hpp"
 
 namespace {
 
-// Sets an environment variable for one test and puts the old value back.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const char* value) : name_(name) {
-    if (const char* old = std::getenv(name)) old_ = old;
-    if (value != nullptr) {
-      ::setenv(name, value, 1);
-    } else {
-      ::unsetenv(name);
-    }
-  }
-  ~ScopedEnv() {
-    if (old_) {
-      ::setenv(name_, old_->c_str(), 1);
-    } else {
-      ::unsetenv(name_);
-    }
-  }
-  ScopedEnv(const ScopedEnv&) = delete;
-  ScopedEnv& operator=(const ScopedEnv&) = delete;
-
- private:
-  const char* name_;
-  std::optional<std::string> old_;
-};
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
+using eco::test::error_of;
+using eco::test::ScopedEnvironment;
 
 // A folder with an executable called sumo-gui that is never run.
 std::filesystem::path fake_gui_folder() {
@@ -58,24 +24,26 @@ std::filesystem::path fake_gui_folder() {
 }
 
 TEST(SumoSimulation, GuiWithoutADisplayIsRefusedBeforeAnythingStarts) {
-  ScopedEnv display("DISPLAY", nullptr);
-  const auto why = message_of([] { eco::sumo::Simulation s(eco::sumo::Backend::gui); });
+  ScopedEnvironment display("DISPLAY", nullptr);
+  const auto why =
+      error_of<std::runtime_error>([] { eco::sumo::Simulation s(eco::sumo::Backend::gui); });
   EXPECT_NE(why.find("needs an X display"), std::string::npos) << why;
 }
 
 TEST(SumoSimulation, GuiWithoutSumoGuiOnThePathIsRefused) {
-  ScopedEnv display("DISPLAY", ":99");
-  ScopedEnv path("PATH", std::filesystem::temp_directory_path().c_str());
-  const auto why = message_of([] { eco::sumo::Simulation s(eco::sumo::Backend::gui); });
+  ScopedEnvironment display("DISPLAY", ":99");
+  ScopedEnvironment path("PATH", std::filesystem::temp_directory_path().c_str());
+  const auto why =
+      error_of<std::runtime_error>([] { eco::sumo::Simulation s(eco::sumo::Backend::gui); });
   EXPECT_NE(why.find("sumo-gui, which is not on PATH"), std::string::npos) << why;
 }
 
 TEST(SumoSimulation, GuiOptionsWithShellCharactersAreRefusedAndNothingIsLoaded) {
-  ScopedEnv display("DISPLAY", ":99");
-  ScopedEnv path("PATH", fake_gui_folder().c_str());
+  ScopedEnvironment display("DISPLAY", ":99");
+  ScopedEnvironment path("PATH", fake_gui_folder().c_str());
   eco::sumo::Simulation simulation(eco::sumo::Backend::gui);
   for (const std::string bad : {"my net.net.xml", "a;rm -rf x", "$(id)", "x`y`"}) {
-    const auto why = message_of([&] { simulation.load({"--net-file", bad}); });
+    const auto why = error_of<std::runtime_error>([&] { simulation.load({"--net-file", bad}); });
     EXPECT_NE(why.find("shell character"), std::string::npos) << bad << ": " << why;
     EXPECT_NE(why.find(bad), std::string::npos) << why;
     EXPECT_FALSE(simulation.loaded());
