@@ -1,5 +1,7 @@
 #include "sumo/safety_monitor.hpp"
 
+#include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 #include "sumo/sumo_api.hpp"
@@ -20,56 +22,69 @@ SafetyMonitor::SafetyMonitor(double emergency_decel_m_s2)
 
 void SafetyMonitor::load() {
   const auto& lights = api().trafficlight;
-  links_.clear();
-  states_.clear();
+  lanes_.clear();
+  signals_.clear();
   for (const auto& tls : lights.getIDList()) {
-    states_.emplace_back(tls, lights.getRedYellowGreenState(tls));
+    const std::size_t signal = signals_.size();
+    signals_.push_back({tls, lights.getRedYellowGreenState(tls)});
     const auto controlled = lights.getControlledLinks(tls);
     for (std::size_t i = 0; i < controlled.size(); ++i) {
       for (const auto& link : controlled[i]) {
-        links_.push_back({tls, i, link.fromLane, link.viaLane, link.toLane, {}, false});
+        auto lane = std::find_if(lanes_.begin(), lanes_.end(),
+                                 [&](const IncomingLane& l) { return l.id == link.fromLane; });
+        if (lane == lanes_.end()) {
+          lanes_.push_back(IncomingLane{link.fromLane, {}, {}});
+          lane = std::prev(lanes_.end());
+        }
+        lane->links.push_back(Link{signal, i, link.viaLane, link.toLane});
       }
     }
   }
 }
 
-bool SafetyMonitor::is_red(const std::string& tls, std::size_t index) const {
-  for (const auto& [id, state] : states_) {
-    if (id == tls) return index < state.size() && red(state[index]);
-  }
-  return false;
+bool SafetyMonitor::is_red(const Link& link) const {
+  const std::string& state = signals_[link.signal].state;
+  return link.index < state.size() && red(state[link.index]);
 }
 
 void SafetyMonitor::before_step() {
-  for (Link& link : links_) {
-    link.red_before = is_red(link.tls, link.index);
-    link.approaching.clear();
-    if (link.red_before) link.approaching = api().lane.getLastStepVehicleIDs(link.from_lane);
+  for (IncomingLane& lane : lanes_) {
+    bool any_red = false;
+    for (Link& link : lane.links) {
+      link.red_before = is_red(link);
+      any_red = any_red || link.red_before;
+    }
+    lane.vehicles.clear();
+    if (any_red) lane.vehicles = api().lane.getLastStepVehicleIDs(lane.id);
   }
 }
 
 void SafetyMonitor::after_step() {
   const auto& vehicle = api().vehicle;
-  for (auto& [tls, state] : states_) state = api().trafficlight.getRedYellowGreenState(tls);
-  for (const Link& link : links_) {
-    if (!link.red_before || !is_red(link.tls, link.index)) continue;
-    for (const auto& id : link.approaching) {
-      std::string lane;
+  for (Signal& signal : signals_)
+    signal.state = api().trafficlight.getRedYellowGreenState(signal.tls);
+  for (const IncomingLane& lane : lanes_) {
+    for (const auto& id : lane.vehicles) {
+      std::string now_on;
       try {
-        lane = vehicle.getLaneID(id);
+        now_on = vehicle.getLaneID(id);
       } catch (const libsumo::TraCIException&) {
         continue;  // left the network within the step
       }
-      if (lane == link.via_lane || lane == link.to_lane) ++counts_.red_light_violations;
+      if (now_on == lane.id) continue;  // the common case: still waiting
+      for (const Link& link : lane.links) {
+        if (!link.red_before || !is_red(link)) continue;
+        if (now_on == link.via_lane || now_on == link.to_lane) ++counts_.red_light_violations;
+      }
     }
   }
-  std::unordered_set<std::string> braking;
+  braking_now_.clear();
   for (const auto& id : vehicle.getIDList()) {
     if (vehicle.getAcceleration(id) >= -emergency_decel_m_s2_) continue;
     if (!braking_.contains(id)) ++counts_.emergency_brakes;
-    braking.insert(id);
+    braking_now_.insert(id);
   }
-  braking_ = std::move(braking);
+  std::swap(braking_, braking_now_);
 }
 
 }  // namespace eco::sumo

@@ -33,18 +33,30 @@ class SafetyMonitor {
 
  private:
   struct Link {
-    std::string tls;
-    std::size_t index;  // into the program's state string
-    std::string from_lane, via_lane, to_lane;
-    std::vector<std::string> approaching;  // vehicles on from_lane before the step
+    std::size_t signal;  // index into signals_
+    std::size_t index;   // into that program's state string
+    std::string via_lane, to_lane;
     bool red_before = false;
   };
-  bool is_red(const std::string& tls, std::size_t index) const;
+  // The links leaving one incoming lane. Grouped so that a step asks SUMO once per lane, not
+  // once per link, for the vehicles that might run a red light (this runs every step of every
+  // evaluated episode).
+  struct IncomingLane {
+    std::string id;
+    std::vector<Link> links;
+    std::vector<std::string> vehicles;  // on the lane before the step, while a link of it is red
+  };
+  struct Signal {
+    std::string tls;
+    std::string state;  // the program's state string at the latest step
+  };
+  bool is_red(const Link& link) const;
 
   double emergency_decel_m_s2_;
-  std::vector<Link> links_;
-  std::vector<std::pair<std::string, std::string>> states_;  // tls id → state, this step
-  std::unordered_set<std::string> braking_;  // vehicles beyond the limit at the previous step
+  std::vector<IncomingLane> lanes_;
+  std::vector<Signal> signals_;
+  std::unordered_set<std::string> braking_;      // vehicles beyond the limit at the previous step
+  std::unordered_set<std::string> braking_now_;  // reused every step
   SafetyCounts counts_;
 };
 
