@@ -88,10 +88,6 @@ std::vector<std::string> netconvert_command() {
           "--connection-files", "approach.con.xml", "--tllogic-files", "approach.tll.xml",
           "--output-file", "net.raw.xml", "--no-turnarounds", "true",
           "--offset.disable-normalization", "true", "--xml-validation", "never",
-          // A left-turner waits inside the junction where a car this wide passing on the
-          // opposing lane just clears it; at SUMO's 1.8 m, the passenger car's own width, the
-          // corners touch and SUMO reports a junction collision.
-          "--internal-junctions.vehicle-width", "3.0",
           // Corners of 6 m instead of 4 m: the junction grows enough that the two opposing
           // protected lefts, which share the arrow, pass beside each other instead of crossing.
           "--default.junctions.radius", "6", "--no-warnings", "true"};

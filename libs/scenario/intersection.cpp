@@ -171,8 +171,15 @@ std::string edges_xml(const Intersection& x) {
 std::string connections_xml(const Intersection& x) {
   std::string out = "<connections>\n";
   for (const auto& l : x.links) {
+    // A permissive left-turner waits for its gap at the stop line (contPos 0: no waiting position
+    // inside the junction). From SUMO's waiting position, a short step into the junction, SUMO
+    // 1.15 let it start in front of an oncoming car that was about to enter: the last junction
+    // collisions of plain IDM traffic in the suite.
+    const bool permissive_left =
+        l.movement == Movement::left && leg_named(x, l.leg).left_turn == LeftTurn::unprotected;
     out += "    <connection from=\"" + l.from_edge + "\" to=\"" + l.to_edge + "\" fromLane=\"" +
-           std::to_string(l.from_lane) + "\" toLane=\"" + std::to_string(l.to_lane) + "\"/>\n";
+           std::to_string(l.from_lane) + "\" toLane=\"" + std::to_string(l.to_lane) + "\"" +
+           (permissive_left ? " contPos=\"0\"" : "") + "/>\n";
   }
   return out + "</connections>\n";
 }
