@@ -63,7 +63,7 @@ namespace {
 constexpr int kDriverModelSpeedMode = 31;
 // Without the safe speed (the safety layer keeps it) and without the comfort deceleration bound
 // (the layer may brake harder to keep it). Approaching a permissive green, where the AV may have
-// to yield inside the junction, SUMO's safe speed stays on: it is where the yielding happens.
+// to yield to oncoming traffic, SUMO's safe speed stays on: it is where the yielding happens.
 constexpr int kCommandedSpeedMode = 26;
 }  // namespace
 

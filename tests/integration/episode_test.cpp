@@ -77,6 +77,45 @@ TEST(SignalProgram, SumoRunsTheStatedGreenYellowAndRed) {
   fs::remove_all(dir);
 }
 
+// A permissive left-turner has no waiting position inside the junction (SUMO's internal
+// junction, from which SUMO 1.15 let it start in front of oncoming cars): its one internal lane
+// leads to the outgoing lane, so it yields at the stop line.
+TEST(Junction, PermissiveLeftTurnersWaitAtTheStopLine) {
+  scenario::SuiteConfig suite = scenario::load_suite(kSource / "configs/scenarios/paper.yaml");
+  const auto dir = temp_dir("permissive");
+  scenario::GenerateOptions options;
+  options.out_dir = dir;
+  options.limit = 12;
+  options.progress = false;
+  const auto report = scenario::generate_suite(suite, options);
+  int permissive_lefts = 0;
+  for (const auto& e : report.scenarios) {
+    if (e.penetration != 1.0 || e.context.left_turn != scenario::LeftTurn::unprotected) continue;
+    simulation().load({"--net-file", e.net_file.string(), "--end", "1", "--no-step-log", "true",
+                       "--xml-validation", "never"});
+    const auto links = libsumo::TrafficLight::getControlledLinks(e.tls_id);
+    for (const auto& signal : links) {
+      for (const auto& l : signal) {
+        // Both arterials' lefts (the approach's and the opposing one): yielding 'g' links.
+        const bool left = (l.fromLane.starts_with("W_in") && l.toLane.starts_with("N_out")) ||
+                          (l.fromLane.starts_with("E_in") && l.toLane.starts_with("S_out"));
+        if (!left) continue;
+        ++permissive_lefts;
+        ASSERT_TRUE(l.viaLane.starts_with(":")) << e.scenario_id;
+        // With a waiting position, the link out of the first internal lane passes a second one
+        // (SUMO's approachedInternal) behind the internal junction.
+        for (const auto& next : libsumo::Lane::getLinks(l.viaLane)) {
+          EXPECT_EQ(next.approachedLane, l.toLane) << e.scenario_id;
+          EXPECT_EQ(next.approachedInternal, "")
+              << e.scenario_id << ": " << l.viaLane << " waits before " << next.approachedInternal;
+        }
+      }
+    }
+  }
+  EXPECT_GE(permissive_lefts, 2);
+  fs::remove_all(dir);
+}
+
 TEST(Episode, OneVehicleTripWorkedOutByHand) {
   // A 300 m road at 10 m/s and one human driving at exactly the limit (IDM keeps v = v0): it
   // departs at 30 s with its back on the start, so its front covers 295 m in 29.5 s; never
