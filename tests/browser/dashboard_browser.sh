@@ -27,7 +27,7 @@ chromium="${ECO_CHROMIUM:-/usr/bin/chromium}"
 
 svc="$bin/services"
 short="$src/tests/integration/data/short.yaml"
-domain=$((200 + $$ % 30))   # a domain of its own, apart from the other DDS tests' 100-199
+domain=$((1 + $$ % 19))   # its own range of DDS domains (tests/CMakeLists.txt)
 mkdir -p "$out"
 
 "$svc/scenarios/eco-scenarios" generate --suite "$src/tests/integration/data/tiny.yaml" \

@@ -7,7 +7,7 @@
 set -euo pipefail
 bin="$1"
 src="$(cd "$2" && pwd)"
-domain=$((140 + $$ % 60))   # a domain of its own: parallel tests must not hear each other
+domain=$((140 + $$ % 40))   # its own range of DDS domains (tests/CMakeLists.txt)
 # shellcheck source=services_lib.sh
 source "$src/tests/integration/services_lib.sh"
 sim="$svc/simulator/eco-simulator"

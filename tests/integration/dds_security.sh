@@ -13,7 +13,7 @@ set -euo pipefail
 bin="$1"
 src="$(cd "$2" && pwd)"
 probe="$3"
-domain=$((20 + $$ % 60))   # a domain of its own: parallel tests must not hear each other
+domain=$((20 + $$ % 25))   # its own range of DDS domains (tests/CMakeLists.txt)
 # shellcheck source=security_lib.sh
 source "$src/tests/integration/security_lib.sh"
 ks="$work/keystore"
@@ -105,13 +105,15 @@ echo "== 2. without a valid certificate nothing is heard"
 export ECO_DDS_KEYSTORE="$ks"
 start_spat spat2
 start_policy policy2 --spat-wait-ms 600000
+# The policy waits for each tick's SPaT without a bound: it must have authenticated the SPaT
+# service before the first tick, or the test would hang instead of failing. Waited for before
+# the probes join: on a loaded machine, with the foreign probe's handshakes failing beside it,
+# the two once did not authenticate each other within the 120 s.
+wait_for "$work/policy2.log" "the SPaT service is up" 120 || fail "the policy never matched the SPaT service"
 # The probes listen until the episode is over (SIGTERM ends them with their report).
 probe_run foreign "$work/foreign" "eco-emission-monitor:foreign" listen --seconds 600; p_foreign=$last_pid
 probe_run open "" "eco-emission-monitor:open" listen --seconds 600; p_open=$last_pid
 probe_run genuine "$ks" "eco-emission-monitor:genuine" listen --seconds 600; p_genuine=$last_pid
-# The policy waits for each tick's SPaT without a bound: it must have authenticated the SPaT
-# service before the first tick, or the test would hang instead of failing.
-wait_for "$work/policy2.log" "the SPaT service is up" 120 || fail "the policy never matched the SPaT service"
 run_simulator sim2 "$work/secure2.csv" --deadline-ms 60000 --realtime 40 || fail "the secure simulator failed"
 kill -TERM "$p_foreign" "$p_open" "$p_genuine"
 wait "$p_foreign" "$p_open" "$p_genuine" || fail "a probe failed"

@@ -13,7 +13,7 @@ if [ "$(id -u)" -ne 0 ] || ! command -v tshark >/dev/null; then
 fi
 bin="$1"
 src="$(cd "$2" && pwd)"
-domain=$((80 + $$ % 19))   # ports 7400 + 250·domain and up: below 32150
+domain=$((80 + $$ % 19))   # its range (tests/CMakeLists.txt); ports 7400 + 250·domain and up: below 32150
 # shellcheck source=security_lib.sh
 source "$src/tests/integration/security_lib.sh"
 ks="$work/keystore"

@@ -57,7 +57,7 @@ constexpr std::uint64_t kRejected = 7;  // bad samples the episode carries, see 
 // tests run in parallel (and other people's DDS tests on this host) do not cross-talk.
 int test_domain() {
   if (const char* d = std::getenv("ECO_TEST_DOMAIN")) return std::atoi(d);
-  return 100 + static_cast<int>(::getpid() % 100);
+  return 99 + static_cast<int>(::getpid() % 41);  // its range (tests/CMakeLists.txt)
 }
 
 bool poll_until(const std::function<bool()>& done, std::chrono::milliseconds timeout) {

@@ -7,7 +7,7 @@ bin="$1"
 src="$(cd "$2" && pwd)"
 command -v sumo-gui >/dev/null && command -v Xvfb >/dev/null && command -v xwininfo >/dev/null ||
   { echo "SKIP: needs sumo-gui, Xvfb and xwininfo"; exit 77; }
-domain=$((140 + $$ % 60))   # a domain of its own: parallel tests must not hear each other
+domain=$((180 + $$ % 20))   # its own range of DDS domains (tests/CMakeLists.txt)
 # shellcheck source=services_lib.sh
 source "$src/tests/integration/services_lib.sh"
 sim="$svc/simulator/eco-simulator"

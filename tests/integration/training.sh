@@ -13,7 +13,7 @@ src="$2"
 trainer="$build/services/trainer/eco-trainer"
 work="$(mktemp -d)"
 trap 'pkill -9 -f "eco-rollout-worker --config $work" 2>/dev/null || true; [ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
-domain=$((200 + $$ % 32))   # 140-199 is dds_deployment's: parallel tests must not hear each other
+domain=$((200 + $$ % 16))   # its own range of DDS domains (tests/CMakeLists.txt)
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$build/services/scenarios/eco-scenarios" generate --suite "$src/tests/integration/data/tiny.yaml" \

@@ -47,7 +47,7 @@ udp="$src/configs/dds/udp.xml"
 
 echo "== reference: the same run with local workers on loopback"
 "$trainer" --config "$work/tiny.yaml" --catalog "$work/suite/catalog.csv" --out "$work/local" \
-  --domain $((200 + $$ % 30)) > "$work/local.log" 2>&1 || { cat "$work/local.log"; fail "local run"; }
+  --domain $((216 + $$ % 16)) > "$work/local.log" 2>&1 || { cat "$work/local.log"; fail "local run"; }
 
 echo "== trainer in $ns_t, two workers in $ns_w, UDP only"
 for i in 0 1; do
