@@ -89,6 +89,7 @@ EvalRow ScenarioEvaluator::evaluate(const scenario::ScenarioEntry& entry, int se
   spec.seed = seed;
   spec.timing = t;
   spec.emergency_decel_m_s2 = config_.emergency_decel_m_s2;
+  spec.av_type = scenario::kAvType;
   sumo::EpisodeRunner runner(simulation_, emissions_);
   std::unique_ptr<control::Policy> policy;
   if (method_ == "nominal") policy = std::make_unique<control::NominalPolicy>(config_.nominal);

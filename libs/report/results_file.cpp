@@ -31,6 +31,7 @@ const std::vector<std::string>& required_columns() {
                                     "vehicles_counted",
                                     "collisions",
                                     "emergency_brakes",
+                                    "av_emergency_brakes",
                                     "red_light_violations",
                                     "limited_commands",
                                     "wall_s"};
@@ -88,6 +89,7 @@ ResultsFile read_results(const std::filesystem::path& file) {
     };
     r.collisions = count("collisions");
     r.emergency_brakes = count("emergency_brakes");
+    r.av_emergency_brakes = count("av_emergency_brakes");
     r.red_light_violations = count("red_light_violations");
     r.limited_commands = count("limited_commands");
     r.wall_s = t.number(i, "wall_s");

@@ -26,6 +26,7 @@ struct ResultRow {
   long vehicles_counted = 0;
   long collisions = 0;  // safety counts of the episode (eco-eval's columns of the same names)
   long emergency_brakes = 0;
+  long av_emergency_brakes = 0;  // of them, by AVs
   long red_light_violations = 0;
   long limited_commands = 0;
   double wall_s = 0.0;

@@ -21,6 +21,7 @@ std::vector<SafetyRow> safety_rows(const std::string& suite,
       s.collisions += r.collisions;
       if (r.collisions > 0) ++s.episodes_with_collisions;
       s.emergency_brakes += r.emergency_brakes;
+      s.av_emergency_brakes += r.av_emergency_brakes;
       s.red_light_violations += r.red_light_violations;
       s.limited_commands += r.limited_commands;
     }
@@ -32,13 +33,13 @@ std::vector<SafetyRow> safety_rows(const std::string& suite,
 std::string safety_csv(const std::vector<SafetyRow>& rows) {
   std::string out =
       "suite,method,penetration,episodes,collisions,episodes_with_collisions,emergency_brakes,"
-      "red_light_violations,limited_commands\n";
+      "av_emergency_brakes,red_light_violations,limited_commands\n";
   for (const auto& s : rows) {
     out += csv::join_row(
                {s.suite, s.method, csv::format_number(s.penetration), std::to_string(s.episodes),
                 std::to_string(s.collisions), std::to_string(s.episodes_with_collisions),
-                std::to_string(s.emergency_brakes), std::to_string(s.red_light_violations),
-                std::to_string(s.limited_commands)}) +
+                std::to_string(s.emergency_brakes), std::to_string(s.av_emergency_brakes),
+                std::to_string(s.red_light_violations), std::to_string(s.limited_commands)}) +
            "\n";
   }
   return out;
@@ -47,13 +48,13 @@ std::string safety_csv(const std::vector<SafetyRow>& rows) {
 std::string safety_markdown(const std::vector<SafetyRow>& rows) {
   std::string out = markdown_header({"method", "penetration", "episodes", "collisions (vehicles)",
                                      "episodes with a collision", "emergency brakes",
-                                     "red-light violations", "commands limited"});
+                                     "of them by AVs", "red-light violations", "commands limited"});
   for (const auto& s : rows) {
     out +=
         markdown_row({s.method, general(100.0 * s.penetration) + " %", std::to_string(s.episodes),
                       std::to_string(s.collisions), std::to_string(s.episodes_with_collisions),
-                      std::to_string(s.emergency_brakes), std::to_string(s.red_light_violations),
-                      std::to_string(s.limited_commands)});
+                      std::to_string(s.emergency_brakes), std::to_string(s.av_emergency_brakes),
+                      std::to_string(s.red_light_violations), std::to_string(s.limited_commands)});
   }
   return out;
 }

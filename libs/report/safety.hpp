@@ -16,7 +16,8 @@ struct SafetyRow {
   std::size_t episodes = 0;
   long collisions = 0;  // vehicles involved, as SUMO counts them
   std::size_t episodes_with_collisions = 0;
-  long emergency_brakes = 0;
+  long emergency_brakes = 0;     // every vehicle
+  long av_emergency_brakes = 0;  // of them, by AVs
   long red_light_violations = 0;
   long limited_commands = 0;
 };

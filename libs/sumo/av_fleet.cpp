@@ -84,8 +84,12 @@ std::vector<std::string> AvFleet::controllable() {
       released_.insert(id);
       continue;
     }
-    // A permissive green ('g': yield to oncoming traffic) is SUMO's junction logic to keep.
-    if (next.front().state == 'g') {
+    // A permissive green ('g': yield to oncoming traffic) is SUMO's junction logic to keep, and
+    // so is a junction that a foe is crossing: SUMO's safe speed takes it for a leader at the
+    // conflict point, which the AV's own layer, watching its lane only, does not see.
+    const auto& signal = next.front();
+    if (signal.state == 'g' || (signal.dist <= junction_watch_m(vehicle.getSpeed(id)) &&
+                                foe_in_junction(signal.id, signal.tlIndex))) {
       yielding_.insert(id);
     } else {
       yielding_.erase(id);
@@ -109,6 +113,30 @@ void AvFleet::apply(const std::string& id, const control::Perception& perception
   const double speed = std::max(0.0, perception.speed_m_s + *accel * step_s_);
   vehicle.setSpeed(id, speed);
   commanded_.emplace_back(id, speed);
+}
+
+double AvFleet::junction_watch_m(double speed_m_s) const {
+  // Far enough to stop comfortably for a foe inside the junction after a reaction time; further
+  // out, SUMO's safe speed (the human drivers' IDM) would clip the AV's car following for nothing.
+  return speed_m_s * safety_.reaction_s + speed_m_s * speed_m_s / (2.0 * safety_.decel_m_s2) +
+         safety_.min_gap_m;
+}
+
+bool AvFleet::foe_in_junction(const std::string& tls_id, int link_index) {
+  auto [it, added] = junction_foes_.try_emplace({tls_id, link_index});
+  if (added) {
+    // The network does not change during an episode: the foes of a link's internal lanes once.
+    const auto links = api().trafficlight.getControlledLinks(tls_id);
+    if (link_index >= 0 && link_index < static_cast<int>(links.size())) {
+      for (const auto& link : links[static_cast<std::size_t>(link_index)]) {
+        if (link.viaLane.empty()) continue;
+        for (auto& foe : api().lane.getInternalFoes(link.viaLane)) it->second.push_back(foe);
+      }
+    }
+  }
+  return std::any_of(it->second.begin(), it->second.end(), [](const std::string& lane) {
+    return api().lane.getLastStepVehicleNumber(lane) > 0;
+  });
 }
 
 void AvFleet::set_speed_mode(const std::string& id, int mode) {

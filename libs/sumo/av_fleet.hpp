@@ -7,9 +7,9 @@
 // its leader (control/safe_following.hpp); SUMO then applies it with its other checks on (speed
 // mode 26: the vehicle type's acceleration bound, right of way and no passing a red light) and
 // its own safe-speed check off, which would be the human drivers' IDM. Approaching a permissive
-// green (yield to oncoming traffic) all of SUMO's checks stay on: its safe speed is where the
-// junction's yielding lives. Commands SUMO still changes are counted as limited. A vehicle left
-// to its driver model gets all checks back.
+// green (yield to oncoming traffic), or a junction that a foe is already crossing, all of SUMO's
+// checks stay on: its safe speed is where the junction's yielding lives. Commands SUMO still
+// changes are counted as limited. A vehicle left to its driver model gets all checks back.
 #include <map>
 #include <optional>
 #include <set>
@@ -55,7 +55,13 @@ class AvFleet {
   double step_s_;
   control::SafeFollowing safety_;
   std::set<std::string> released_;
-  std::set<std::string> yielding_;         // approaching a permissive green this step
+  // Left to all of SUMO's checks this step: approaching a permissive green, or a junction a foe
+  // is crossing.
+  std::set<std::string> yielding_;
+  double junction_watch_m(double speed_m_s) const;
+  bool foe_in_junction(const std::string& tls_id, int link_index);
+  // Per signal and link index: the internal lanes crossing or merging with the link's own.
+  std::map<std::pair<std::string, int>, std::vector<std::string>> junction_foes_;
   std::map<std::string, int> speed_mode_;  // SUMO speed mode set, where not the default
   void set_speed_mode(const std::string& vehicle_id, int mode);
   std::optional<control::ControlNoise> noise_;

@@ -71,7 +71,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
   std::unordered_map<std::string, std::size_t> slot;  // id → index in `active`
   emissions::FleetEmissions::Batch batch = emissions_.make_batch();
   EpisodeResult result;
-  SafetyMonitor safety(spec.emergency_decel_m_s2);
+  SafetyMonitor safety(spec.emergency_decel_m_s2, spec.av_type);
   safety.load();
 
   // After step() SUMO's clock has advanced by dt while the states it reports, including the
@@ -136,6 +136,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
   }
   result.metrics = recorder.summary();
   result.emergency_brakes = safety.counts().emergency_brakes;
+  result.av_emergency_brakes = safety.counts().av_emergency_brakes;
   result.red_light_violations = safety.counts().red_light_violations;
   if (controller != nullptr) result.limited_commands = controller->limited_commands();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -31,6 +31,8 @@ struct EpisodeSpec {
   std::function<bool()> on_step;
   // Braking harder than this (m/s², positive) counts as emergency braking.
   double emergency_decel_m_s2 = 4.5;
+  // The AVs' SUMO vehicle type, for the safety counts kept apart for AVs; empty: none.
+  std::string av_type;
 };
 
 // Acts on the AVs before each measured step; the IDM baseline has none and leaves them to SUMO.
@@ -50,6 +52,7 @@ struct EpisodeResult {
   long vehicle_updates = 0;       // vehicles in the network summed over steps, all legs
   long collisions = 0;            // vehicles involved in collisions, as SUMO counts them
   long emergency_brakes = 0;      // all vehicles, see SafetyMonitor
+  long av_emergency_brakes = 0;   // of them, by AVs
   long red_light_violations = 0;  // all vehicles, see SafetyMonitor
   long limited_commands = 0;      // AV commands the safety layer limited
   // FNV-1a over every approach vehicle's id and exact speed at every step: equal digests mean

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iterator>
 #include <stdexcept>
+#include <utility>
 
 #include "sumo/sumo_api.hpp"
 
@@ -13,8 +14,8 @@ bool red(char state) { return state == 'r' || state == 'R'; }
 
 }  // namespace
 
-SafetyMonitor::SafetyMonitor(double emergency_decel_m_s2)
-    : emergency_decel_m_s2_(emergency_decel_m_s2) {
+SafetyMonitor::SafetyMonitor(double emergency_decel_m_s2, std::string av_type)
+    : emergency_decel_m_s2_(emergency_decel_m_s2), av_type_(std::move(av_type)) {
   if (!(emergency_decel_m_s2 > 0.0)) {
     throw std::invalid_argument("the emergency deceleration limit must be positive");
   }
@@ -81,7 +82,10 @@ void SafetyMonitor::after_step() {
   braking_now_.clear();
   for (const auto& id : vehicle.getIDList()) {
     if (vehicle.getAcceleration(id) >= -emergency_decel_m_s2_) continue;
-    if (!braking_.contains(id)) ++counts_.emergency_brakes;
+    if (!braking_.contains(id)) {
+      ++counts_.emergency_brakes;
+      if (!av_type_.empty() && vehicle.getTypeID(id) == av_type_) ++counts_.av_emergency_brakes;
+    }
     braking_now_.insert(id);
   }
   std::swap(braking_, braking_now_);

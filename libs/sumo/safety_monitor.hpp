@@ -3,7 +3,9 @@
 // vehicle in the network (humans included: an AV that forces its follower into hard braking is
 // as unsafe as one that brakes hard itself).
 //   emergency brakes: a vehicle starts decelerating harder than the configured limit (one event
-//     per braking manoeuvre, however many steps it lasts);
+//     per braking manoeuvre, however many steps it lasts), counted again apart for the AVs (an AV
+//     braking hard is the controller's doing; a human braking hard may be its follower's
+//     reaction to an AV, or the human drivers' own IDM at a yellow onset);
 //   red-light violations: a vehicle leaves a signalised link's incoming lane for that link (its
 //     internal junction lane, or its outgoing lane where the junction is crossed within a step)
 //     while the link was red both before and after the step (so a vehicle crossing on the
@@ -17,14 +19,16 @@
 namespace eco::sumo {
 
 struct SafetyCounts {
-  long emergency_brakes = 0;
+  long emergency_brakes = 0;     // every vehicle
+  long av_emergency_brakes = 0;  // of them, by vehicles of the AV type
   long red_light_violations = 0;
 };
 
 class SafetyMonitor {
  public:
-  // `emergency_decel_m_s2`: deceleration (positive) beyond which braking counts as emergency.
-  explicit SafetyMonitor(double emergency_decel_m_s2);
+  // `emergency_decel_m_s2`: deceleration (positive) beyond which braking counts as emergency;
+  // `av_type`: the AVs' SUMO vehicle type (empty: none).
+  SafetyMonitor(double emergency_decel_m_s2, std::string av_type);
   // Reads the signalised links of the loaded network; call once after loading it.
   void load();
   void before_step();
@@ -53,6 +57,7 @@ class SafetyMonitor {
   bool is_red(const Link& link) const;
 
   double emergency_decel_m_s2_;
+  std::string av_type_;
   std::vector<IncomingLane> lanes_;
   std::vector<Signal> signals_;
   std::unordered_set<std::string> braking_;      // vehicles beyond the limit at the previous step

@@ -62,6 +62,8 @@ struct SumoApi {
     double (*getLength)(std::string id);
     double (*getMaxSpeed)(std::string id);
     std::vector<std::string> (*getLastStepVehicleIDs)(std::string id);
+    int (*getLastStepVehicleNumber)(std::string id);
+    std::vector<std::string> (*getInternalFoes)(const std::string& id);
   };
 
   SimulationCalls simulation;

@@ -63,6 +63,8 @@ const SumoApi& table_of() {
               .getLength = &Lane::getLength,
               .getMaxSpeed = &Lane::getMaxSpeed,
               .getLastStepVehicleIDs = &Lane::getLastStepVehicleIDs,
+              .getLastStepVehicleNumber = &Lane::getLastStepVehicleNumber,
+              .getInternalFoes = &Lane::getInternalFoes,
           },
   };
   return table;

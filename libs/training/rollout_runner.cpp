@@ -17,6 +17,7 @@ RolloutOutcome RolloutRunner::run(const TaskSpec& task, const rl::Actor& actor,
   spec.approach_edge = task.approach_edge;
   spec.seed = task.sumo_seed;
   spec.timing = timing_;
+  spec.av_type = av_type_;
   spec.on_step = std::move(on_step);
   rl::RolloutCollector collector(actor, reward_, av_type_, timing_.step_s, emissions_,
                                  task.sampler_seed);

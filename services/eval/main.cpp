@@ -76,6 +76,7 @@ eco::eval::EvalRow row_from_fields(const eco::scenario::ScenarioEntry& entry, co
   m.vehicles_counted = std::stol(table.cell(0, "vehicles_counted"));
   row.episode.collisions = std::stol(table.cell(0, "collisions"));
   row.episode.emergency_brakes = std::stol(table.cell(0, "emergency_brakes"));
+  row.episode.av_emergency_brakes = std::stol(table.cell(0, "av_emergency_brakes"));
   row.episode.red_light_violations = std::stol(table.cell(0, "red_light_violations"));
   row.episode.limited_commands = std::stol(table.cell(0, "limited_commands"));
   row.episode.steps = std::stol(table.cell(0, "steps"));

@@ -97,9 +97,14 @@ int run(const Request& r) {
 
   auto emissions = eco::emissions::FleetEmissions::from_config(config.evaluation.fleet_config);
   eco::sumo::EpisodeRunner runner(simulation, emissions);
-  eco::sumo::EpisodeSpec spec{entry.net_file, entry.route_file, entry.approach_edge,
-                              r.seed,         timing,           {}};
+  eco::sumo::EpisodeSpec spec;
+  spec.net_file = entry.net_file;
+  spec.route_file = entry.route_file;
+  spec.approach_edge = entry.approach_edge;
+  spec.seed = r.seed;
+  spec.timing = timing;
   spec.emergency_decel_m_s2 = config.evaluation.emergency_decel_m_s2;
+  spec.av_type = config.av_type;
   const auto announce = [&](eco_msgs::sim::EpisodeEventKind kind, const std::string& detail) {
     eco_msgs::sim::EpisodeEvent e;
     e.episode_id(episode_id);

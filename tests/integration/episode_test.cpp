@@ -241,9 +241,16 @@ TEST(Safety, RunningTheRedLightAndSlammingTheBrakesAreCounted) {
     const bool past = libsumo::Vehicle::getRoadID("v") == "out";
     libsumo::Vehicle::setSpeed("v", past && libsumo::Vehicle::getLanePosition("v") > 20 ? 0 : 10);
   });
-  const auto result = runner.run(road.spec, &reckless);
-  EXPECT_EQ(result.red_light_violations, 1);
-  EXPECT_EQ(result.emergency_brakes, 1);
+  // Counted apart for the AVs when v is of their type, and only then.
+  road.spec.av_type = "t";
+  const auto as_av = runner.run(road.spec, &reckless);
+  EXPECT_EQ(as_av.red_light_violations, 1);
+  EXPECT_EQ(as_av.emergency_brakes, 1);
+  EXPECT_EQ(as_av.av_emergency_brakes, 1);
+  road.spec.av_type = "av";
+  const auto as_human = runner.run(road.spec, &reckless);
+  EXPECT_EQ(as_human.emergency_brakes, 1);
+  EXPECT_EQ(as_human.av_emergency_brakes, 0);
   fs::remove_all(road.dir);
 }
 

@@ -20,11 +20,12 @@ head = ("scenario_id,approach_id,method,penetration,seed,split,lane_length_m,inf
         "speed_limit_m_s,lanes,green_s,red_s,left_turn,phase_count,co2_g_per_veh,"
         "sumo_co2_g_per_veh,mean_speed_m_s,travel_time_s,stopped_time_s,stops_per_veh,"
         "throughput_veh,throughput_veh_h,vehicles_counted,collisions,emergency_brakes,"
-        "red_light_violations,limited_commands,steps,vehicle_updates,"
+        "av_emergency_brakes,red_light_violations,limited_commands,steps,vehicle_updates,"
         "trajectory_digest,wall_s\n")
 turns = ["none", "protected", "unprotected"]
-# Safety counts per episode: collisions, emergency brakes, red-light violations, limited commands.
-def rows(method, co2, approaches=range(1, 7), safety="0,0,0,0"):
+# Safety counts per episode: collisions, emergency brakes, of them by AVs, red-light violations,
+# limited commands.
+def rows(method, co2, approaches=range(1, 7), safety="0,0,0,0,0"):
     out = head
     for a in approaches:
         for pen in (0.2, 1):
@@ -37,7 +38,7 @@ def rows(method, co2, approaches=range(1, 7), safety="0,0,0,0"):
     return out
 open(f"{res}/paper-idm.csv", "w").write(rows("idm", lambda p: 100))
 open(f"{res}/paper-nominal.csv", "w").write(rows("nominal", lambda p: 90 if p < 0.5 else 120,
-                                                 safety="1,3,0,5"))
+                                                 safety="1,3,2,0,5"))
 open(f"{res}/noise/nominal-none-0.csv", "w").write(rows("nominal", lambda p: 90, range(1, 3)))
 open(f"{res}/noise/nominal-sigma2-0.5.csv", "w").write(rows("nominal", lambda p: 95, range(1, 3)))
 PY
@@ -68,10 +69,10 @@ grep -q "^test,neuralmoves,nominal,0.2,co2,ok,2,-10," "$work/out/table1.csv" || 
 grep -q "^all,hbefa,nominal,1,co2,ok,6,20," "$work/out/table1.csv" || fail "hbefa table"
 grep -q "^sigma2,0.5,nominal,4,95,100,-5," "$work/out/noise-control.csv" || fail "noise csv"
 grep -q "evaluate idm on paper | 12 s" "$work/out/README.md" || fail "cost table"
-grep -q "| IDM | 20 % | 6 | 0 | 0 | 0 | 0 | 0 |" "$work/out/README.md" || fail "IDM safety row"
-grep -q "| Nominal policy | 100 % | 6 | 6 | 6 | 18 | 0 | 30 |" "$work/out/README.md" ||
+grep -q "| IDM | 20 % | 6 | 0 | 0 | 0 | 0 | 0 | 0 |" "$work/out/README.md" || fail "IDM safety row"
+grep -q "| Nominal policy | 100 % | 6 | 6 | 6 | 18 | 12 | 0 | 30 |" "$work/out/README.md" ||
   fail "nominal safety row"
-grep -q "^paper,Nominal policy,0.2,6,6,6,18,0,30$" "$work/out/safety.csv" || fail "safety csv"
+grep -q "^paper,Nominal policy,0.2,6,6,6,18,12,0,30$" "$work/out/safety.csv" || fail "safety csv"
 grep -q "Out-of-range set" "$work/out/README.md" || fail "report sections"
 grep -q "](out/figure3-profiles.png)" "$readme" || fail "README links"
 grep -q "^tail$" "$readme" && ! grep -q "^old$" "$readme" || fail "README splice"

@@ -23,13 +23,14 @@ struct Row {
   double penetration, co2, speed, throughput;
   std::string split = "train";
   long collisions = 0, emergency_brakes = 0, red_light_violations = 0, limited_commands = 0;
+  long av_emergency_brakes = 0;
 };
 
 const char* kHeader =
     "scenario_id,approach_id,method,penetration,seed,split,lane_length_m,inflow_veh_h,"
     "speed_limit_m_s,lanes,green_s,red_s,left_turn,co2_g_per_veh,sumo_co2_g_per_veh,"
     "mean_speed_m_s,throughput_veh_h,vehicles_counted,collisions,emergency_brakes,"
-    "red_light_violations,limited_commands,wall_s\n";
+    "av_emergency_brakes,red_light_violations,limited_commands,wall_s\n";
 
 // Per process, as ctest runs the cases in parallel, each in its own process; removed at exit.
 const fs::path& scratch_dir() {
@@ -56,7 +57,8 @@ fs::path write_results(const std::string& name, const std::string& method,
     out << r.id << "," << r.id.substr(0, 2) << "," << method << "," << r.penetration << ",0,"
         << r.split << ",100,700,12,1,25,25,none," << r.co2 << "," << 2 * r.co2 << "," << r.speed
         << "," << r.throughput << ",50," << r.collisions << "," << r.emergency_brakes << ","
-        << r.red_light_violations << "," << r.limited_commands << ",0.5\n";
+        << r.av_emergency_brakes << "," << r.red_light_violations << "," << r.limited_commands
+        << ",0.5\n";
   }
   return file;
 }
@@ -212,15 +214,15 @@ TEST(ReportInput, RefusesMismatchedScenarioSets) {
 TEST(ReportInput, RefusesTwoMethodsInOneFile) {
   const auto file = write_results("mixed.csv", "idm", kIdm);
   std::ofstream(file, std::ios::app)
-      << "s4,s4,nominal,0.2,0,train,100,700,12,1,25,25,none,1,2,3,4,50,0,0,0,0,0.5\n";
+      << "s4,s4,nominal,0.2,0,train,100,700,12,1,25,25,none,1,2,3,4,50,0,0,0,0,0,0.5\n";
   EXPECT_NE(error_of([&] { read_results(file); }).find("one method per results file"),
             std::string::npos);
 }
 
 TEST(ReportSafety, SumsTheCountsOfEveryEpisodePerPenetration) {
-  std::vector<Row> rows = {{"s1", 0.2, 100, 10, 1000, "train", 2, 5, 0, 7},
-                           {"s2", 0.2, 100, 10, 1000, "train", 0, 1, 1, 3},
-                           {"s3", 1.0, 100, 10, 1000, "train", 0, 0, 0, 0}};
+  std::vector<Row> rows = {{"s1", 0.2, 100, 10, 1000, "train", 2, 5, 0, 7, 4},
+                           {"s2", 0.2, 100, 10, 1000, "train", 0, 1, 1, 3, 1},
+                           {"s3", 1.0, 100, 10, 1000, "train", 0, 0, 0, 0, 0}};
   const auto file = read_results(write_results("safety.csv", "mrtl", rows));
   const auto table = safety_rows("paper", {{"MRTL", &file}});
   ASSERT_EQ(table.size(), 2u);
@@ -229,13 +231,14 @@ TEST(ReportSafety, SumsTheCountsOfEveryEpisodePerPenetration) {
   EXPECT_EQ(table[0].collisions, 2);
   EXPECT_EQ(table[0].episodes_with_collisions, 1u);
   EXPECT_EQ(table[0].emergency_brakes, 6);
+  EXPECT_EQ(table[0].av_emergency_brakes, 5);
   EXPECT_EQ(table[0].red_light_violations, 1);
   EXPECT_EQ(table[0].limited_commands, 10);
   EXPECT_EQ(table[1].episodes, 1u);
   EXPECT_EQ(table[1].collisions, 0);
   const std::string md = safety_markdown(table);
-  EXPECT_NE(md.find("| MRTL | 20 % | 2 | 2 | 1 | 6 | 1 | 10 |"), std::string::npos) << md;
-  EXPECT_NE(safety_csv(table).find("paper,MRTL,1,1,0,0,0,0,0\n"), std::string::npos);
+  EXPECT_NE(md.find("| MRTL | 20 % | 2 | 2 | 1 | 6 | 5 | 1 | 10 |"), std::string::npos) << md;
+  EXPECT_NE(safety_csv(table).find("paper,MRTL,1,1,0,0,0,0,0,0\n"), std::string::npos);
 }
 
 TEST(ReportInput, RefusesACountThatIsNoCount) {
