@@ -45,13 +45,15 @@ set_target_properties(sumo::libtraci PROPERTIES IMPORTED_LOCATION "${TRACICPP_LI
 add_subdirectory(idl)
 add_subdirectory(libs)
 if(ECO_FUZZ)
-  # The sanitizer tree: the fuzz targets, and the unit tests on the same ASan and UBSan
-  # libraries, so that running the unit tests sanitized costs only their own compilation.
+  # The sanitizer tree: the fuzz targets, the unit tests and the in-process integration tests on
+  # the same ASan and UBSan libraries, so that running them sanitized costs only their own
+  # compilation.
   enable_testing()
   add_subdirectory(tests/fuzz)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests/unit)
+  include(tests/integration/in_process.cmake)
   return()
 endif()
 add_subdirectory(services)
