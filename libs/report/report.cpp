@@ -273,7 +273,8 @@ void write_report(const ReportOptions& o, std::ostream& log) {
         "### Safety\n\nSummed over every episode, every vehicle in the network (humans "
         "included): vehicles involved in collisions as SUMO counts them (junctions included), "
         "braking manoeuvres harder than `safety.emergency_decel_m_s2` of the evaluation "
-        "config, red-light violations; and AV commands whose speed SUMO did not deliver as "
+        "config (and of them those by AVs), red-light violations; and AV commands whose speed SUMO "
+        "did not deliver as "
         "commanded. The paper's suite:\n\n" +
         safety_markdown(main_safety) +
         (wide.idm ? "\nOut-of-range set:\n\n" + safety_markdown(wide_safety) : std::string()) +
