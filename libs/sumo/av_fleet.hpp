@@ -4,12 +4,13 @@
 // in SUMO 1.15 it delivers about half the requested acceleration), or setSpeed(-1) to leave the
 // vehicle to SUMO's own driver model. Past its last signal an AV is handed back to SUMO for good.
 // The safety layer: every command, control noise included, first keeps the AV's safe speed behind
-// its leader (control/safe_following.hpp); SUMO then applies it with its other checks on (speed
-// mode 26: the vehicle type's acceleration bound, right of way and no passing a red light) and
-// its own safe-speed check off, which would be the human drivers' IDM. Approaching a permissive
-// green (yield to oncoming traffic), or a junction that a foe is already crossing, all of SUMO's
-// checks stay on: its safe speed is where the junction's yielding lives. Commands SUMO still
-// changes are counted as limited. A vehicle left to its driver model gets all checks back.
+// its leader and before a red stop line (control/safe_following.hpp); SUMO then applies it with its
+// other checks on (speed mode 26: the vehicle type's acceleration bound, right of way and no
+// passing a red light) and its own safe-speed check off, which would be the human drivers' IDM.
+// Approaching a permissive green (yield to oncoming traffic), or a junction that a foe is already
+// crossing, all of SUMO's checks stay on: its safe speed is where the junction's yielding lives.
+// Commands SUMO still changes are counted as limited. A vehicle left to its driver model gets all
+// checks back.
 #include <map>
 #include <optional>
 #include <set>

@@ -257,8 +257,34 @@ TEST(SafeFollowing, SafeSpeedStopsBehindABrakingLeader) {
       EXPECT_NEAR(own, std::max(room, 0.0), 1e-9) << gap << " " << leader;
     }
   }
-  control::Perception free = approaching(10, 200, red_for(20));
+  control::Perception free = approaching(10, 200, {spat::LinkColour::green, 0, 20, 20});
   EXPECT_TRUE(std::isinf(control::safe_speed(free, safety)));
+}
+
+// A red stop line the AV would reach before the green is a stopped obstacle with nothing to react
+// to: the bound is the speed from which braking at b stops exactly on the line.
+TEST(SafeFollowing, StopsAtARedLineItWouldReachBeforeTheGreen) {
+  const control::SafeFollowing safety;
+  const double b = safety.decel_m_s2;
+  EXPECT_NEAR(control::safe_speed(approaching(10, 30, red_for(20)), safety), std::sqrt(2 * b * 30),
+              1e-9);
+  // 30 m at 10 m/s takes 3 s: a green in 2 s is there first.
+  EXPECT_TRUE(std::isinf(control::safe_speed(approaching(10, 30, red_for(2)), safety)));
+  // 5 m before the line at 10 m/s: braking harder than comfortable, up to the emergency limit.
+  const double a = control::keep_safe_speed(2.0, approaching(10, 5, red_for(20)), safety, 0.5);
+  EXPECT_NEAR(10 + a * 0.5, std::sqrt(2 * b * 5), 1e-9);
+  // Past the line (inside the junction) there is nothing left to stop for.
+  EXPECT_TRUE(std::isinf(control::safe_speed(approaching(10, -1, red_for(20)), safety)));
+}
+
+// A yellow is a stop line only while the AV can still stop there braking at b; closer, it clears
+// the junction during the yellow, as SUMO's drivers do.
+TEST(SafeFollowing, StopsForAYellowOnlyWhileItComfortablyCan) {
+  const control::SafeFollowing safety;
+  const spat::MovementTiming yellow{spat::LinkColour::yellow, 5, 27, 3};
+  EXPECT_NEAR(control::safe_speed(approaching(10, 20, yellow), safety),
+              std::sqrt(2 * safety.decel_m_s2 * 20), 1e-9);
+  EXPECT_TRUE(std::isinf(control::safe_speed(approaching(10, 8, yellow), safety)));
 }
 
 TEST(SafeFollowing, LowersOnlyCommandsThatWouldBreakIt) {
