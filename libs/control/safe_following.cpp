@@ -51,7 +51,9 @@ double keep_safe_speed(double accel_m_s2, const Perception& p, const SafeFollowi
                        double step_s) {
   const double v = p.speed_m_s;
   const double bound = (safe_speed(p, safety) - v) / step_s;
-  const double a = std::max(std::min(accel_m_s2, bound), -safety.max_decel_m_s2);
+  // A command (control noise included) brakes at most comfortably; only the bound brakes harder.
+  const double commanded = std::max(accel_m_s2, -safety.decel_m_s2);
+  const double a = std::max(std::min(commanded, bound), -safety.max_decel_m_s2);
   return std::max(a, -v / step_s);  // no reversing
 }
 

@@ -25,8 +25,9 @@ struct SafeFollowing {
 // for braking at `decel_m_s2`); +inf with neither.
 double safe_speed(const Perception& p, const SafeFollowing& safety);
 
-// `accel_m_s2` (already within the comfort limits) lowered so that the next speed keeps the
-// safe speed, never below -max_decel_m_s2 nor below a stop. `step_s`: the control step.
+// `accel_m_s2` raised to -decel_m_s2 if it brakes harder (control noise can), then lowered so
+// that the next speed keeps the safe speed, never below -max_decel_m_s2 nor below a stop.
+// `step_s`: the control step.
 double keep_safe_speed(double accel_m_s2, const Perception& p, const SafeFollowing& safety,
                        double step_s);
 

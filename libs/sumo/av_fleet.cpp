@@ -72,6 +72,13 @@ AvFleet::AvFleet(std::string av_type, double step_s, control::SafeFollowing safe
 
 std::vector<std::string> AvFleet::controllable() {
   const auto& vehicle = api().vehicle;
+  if (!took_over_) {
+    // Wherever SUMO's driver model drives an AV (queued, out of reach of the green, yielding),
+    // it brakes no harder than the AV plans to: SUMO's IDM otherwise stops at up to its
+    // emergency deceleration at a yellow onset, which a controlled AV never needs to.
+    api().vehicletype.setEmergencyDecel(av_type_, safety_.decel_m_s2);
+    took_over_ = true;
+  }
   std::vector<std::string> out;
   for (const auto& id : vehicle.getIDList()) {
     if (released_.contains(id) || vehicle.getTypeID(id) != av_type_) continue;

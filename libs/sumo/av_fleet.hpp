@@ -10,7 +10,9 @@
 // Approaching a permissive green (yield to oncoming traffic), or a junction that a foe is already
 // crossing, all of SUMO's checks stay on: its safe speed is where the junction's yielding lives.
 // Commands SUMO still changes are counted as limited. A vehicle left to its driver model gets all
-// checks back.
+// checks back, and brakes no harder than the layer's comfortable deceleration: the fleet sets it
+// as the AV type's emergency deceleration (SUMO's IDM would stop at up to 9 m/s² at a yellow
+// onset).
 #include <map>
 #include <optional>
 #include <set>
@@ -55,6 +57,7 @@ class AvFleet {
   std::string av_type_;
   double step_s_;
   control::SafeFollowing safety_;
+  bool took_over_ = false;  // the AV type's braking bounded for this simulation
   std::set<std::string> released_;
   // Left to all of SUMO's checks this step: approaching a permissive green, or a junction a foe
   // is crossing.

@@ -6,7 +6,8 @@
 namespace eco::sumo::detail {
 
 const SumoApi& libsumo_api() {
-  return table_of<libsumo::Simulation, libsumo::Vehicle, libsumo::TrafficLight, libsumo::Lane>();
+  return table_of<libsumo::Simulation, libsumo::Vehicle, libsumo::VehicleType,
+                  libsumo::TrafficLight, libsumo::Lane>();
 }
 
 }  // namespace eco::sumo::detail

@@ -8,8 +8,8 @@
 namespace eco::sumo::detail {
 
 const SumoApi& libtraci_api() {
-  return table_of<libtraci::Simulation, libtraci::Vehicle, libtraci::TrafficLight,
-                  libtraci::Lane>();
+  return table_of<libtraci::Simulation, libtraci::Vehicle, libtraci::VehicleType,
+                  libtraci::TrafficLight, libtraci::Lane>();
 }
 
 }  // namespace eco::sumo::detail

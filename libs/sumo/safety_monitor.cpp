@@ -12,6 +12,10 @@ namespace {
 
 bool red(char state) { return state == 'r' || state == 'R'; }
 
+// SUMO's speed arithmetic keeps tolerances of 0.001 m/s (NUMERICAL_EPS): a vehicle braking at
+// exactly its limit reports up to about 4.50002 m/s² for 4.5.
+constexpr double kDecelRounding_m_s2 = 0.01;
+
 }  // namespace
 
 SafetyMonitor::SafetyMonitor(double emergency_decel_m_s2, std::string av_type)
@@ -81,7 +85,7 @@ void SafetyMonitor::after_step() {
   }
   braking_now_.clear();
   for (const auto& id : vehicle.getIDList()) {
-    if (vehicle.getAcceleration(id) >= -emergency_decel_m_s2_) continue;
+    if (vehicle.getAcceleration(id) >= -(emergency_decel_m_s2_ + kDecelRounding_m_s2)) continue;
     if (!braking_.contains(id)) {
       ++counts_.emergency_brakes;
       if (!av_type_.empty() && vehicle.getTypeID(id) == av_type_) ++counts_.av_emergency_brakes;

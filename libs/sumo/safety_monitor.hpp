@@ -3,7 +3,8 @@
 // vehicle in the network (humans included: an AV that forces its follower into hard braking is
 // as unsafe as one that brakes hard itself).
 //   emergency brakes: a vehicle starts decelerating harder than the configured limit (one event
-//     per braking manoeuvre, however many steps it lasts), counted again apart for the AVs (an AV
+//     per braking manoeuvre, however many steps it lasts; a vehicle braking at the limit is not
+//     counted for SUMO's rounding, below 0.01 m/s²), counted again apart for the AVs (an AV
 //     braking hard is the controller's doing; a human braking hard may be its follower's
 //     reaction to an AV, or the human drivers' own IDM at a yellow onset);
 //   red-light violations: a vehicle leaves a signalised link's incoming lane for that link (its

@@ -66,8 +66,13 @@ struct SumoApi {
     std::vector<std::string> (*getInternalFoes)(const std::string& id);
   };
 
+  struct VehicleTypeCalls {
+    double (*getEmergencyDecel)(const std::string& type_id);
+    void (*setEmergencyDecel)(const std::string& type_id, double decel_m_s2);
+  };
   SimulationCalls simulation;
   VehicleCalls vehicle;
+  VehicleTypeCalls vehicletype;
   TrafficLightCalls trafficlight;
   LaneCalls lane;
 };

@@ -1,6 +1,7 @@
 #pragma once
 // Fills a SumoApi from one of SUMO's two libraries. Included by one source file per library, after
-// that library's header: the classes are its Simulation, Vehicle, TrafficLight and Lane.
+// that library's header: the classes are its Simulation, Vehicle, VehicleType, TrafficLight and
+// Lane.
 #include "sumo/sumo_api.hpp"
 
 namespace eco::sumo::detail {
@@ -10,7 +11,7 @@ const SumoApi& libsumo_api();
 const SumoApi& libtraci_api();
 
 // One table per library, made on first use.
-template <class Simulation, class Vehicle, class TrafficLight, class Lane>
+template <class Simulation, class Vehicle, class VehicleType, class TrafficLight, class Lane>
 const SumoApi& table_of() {
   static const SumoApi table{
       .simulation = {
@@ -45,6 +46,11 @@ const SumoApi& table_of() {
               .getNextTLS = &Vehicle::getNextTLS,
               .setSpeed = &Vehicle::setSpeed,
               .setSpeedMode = &Vehicle::setSpeedMode,
+          },
+      .vehicletype =
+          {
+              .getEmergencyDecel = &VehicleType::getEmergencyDecel,
+              .setEmergencyDecel = &VehicleType::setEmergencyDecel,
           },
       .trafficlight =
           {

@@ -320,5 +320,54 @@ TEST(Safety, TheSafetyLayerStopsAFlatOutAvBehindAStoppedCar) {
   fs::remove_all(road.dir);
 }
 
+// Leaves every AV to SUMO's driver model, as the nominal controller does in its IDM mode.
+class DriverModel final : public control::Policy {
+ public:
+  std::string name() const override { return "driver-model"; }
+  std::optional<control::Decision> decide(const control::Perception&) override {
+    return std::nullopt;
+  }
+};
+
+// The light turns yellow, then red, as v (10 m/s) comes within 15 m of the stop line: still room
+// to stop braking at 4.5 m/s² (11 m), so SUMO's drivers stop; its IDM does so at up to its
+// emergency deceleration (9 m/s²). An AV left to that IDM brakes no harder than the AVs plan to.
+TEST(Safety, AnAvLeftToTheDriverModelStopsForAYellowWithinTheComfortLimit) {
+  auto road = red_light_road("yellow", "");
+  bool switched = false;
+  double switched_at = 0.0;
+  road.spec.on_step = [&] {
+    const double now = libsumo::Simulation::getTime();
+    if (!switched && libsumo::Vehicle::getIDCount() > 0 &&
+        libsumo::Vehicle::getRoadID("v") == "in" &&
+        libsumo::Vehicle::getLanePosition("v") >= libsumo::Lane::getLength("in_0") - 15.0) {
+      switched = true;
+      switched_at = now;
+    }
+    const char* state = !switched ? "G" : now < switched_at + 3.0 ? "y" : "r";
+    for (const auto& tls : libsumo::TrafficLight::getIDList()) {
+      libsumo::TrafficLight::setRedYellowGreenState(tls, state);
+    }
+    return true;
+  };
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  const auto human = runner.run(road.spec, nullptr);
+  ASSERT_TRUE(switched);
+  EXPECT_EQ(human.emergency_brakes, 1);  // the IDM's own hard stop: the test's premise
+  EXPECT_EQ(human.red_light_violations, 0);
+
+  switched = false;
+  DriverModel model;
+  sumo::PolicyController controller(model, "t", 0.5, control::SafeFollowing{});
+  road.spec.av_type = "t";
+  const auto av = runner.run(road.spec, &controller);
+  ASSERT_TRUE(switched);
+  EXPECT_EQ(av.emergency_brakes, 0);
+  EXPECT_EQ(av.red_light_violations, 0);
+  EXPECT_EQ(av.collisions, 0);
+  fs::remove_all(road.dir);
+}
+
 }  // namespace
 }  // namespace eco

@@ -302,6 +302,18 @@ TEST(SafeFollowing, LowersOnlyCommandsThatWouldBreakIt) {
   EXPECT_DOUBLE_EQ(control::keep_safe_speed(0.0, p, safety, 0.5), -2.0);  // stops, never reverses
 }
 
+// Control noise can push a command below the comfortable deceleration: the layer brakes harder
+// than that only where its bound asks.
+TEST(SafeFollowing, BrakesHarderThanComfortableOnlyForTheBound) {
+  const control::SafeFollowing safety;
+  const control::Perception free = approaching(10, 200, {spat::LinkColour::green, 0, 20, 20});
+  EXPECT_DOUBLE_EQ(control::keep_safe_speed(-7.0, free, safety, 0.5), -safety.decel_m_s2);
+  EXPECT_DOUBLE_EQ(control::keep_safe_speed(-3.0, free, safety, 0.5), -3.0);
+  control::Perception close = free;
+  close.leader = control::Neighbour{8.0, 0.0};
+  EXPECT_LT(control::keep_safe_speed(-7.0, close, safety, 0.5), -safety.decel_m_s2);
+}
+
 TEST(Spat, CycleContextFromAnyPointOfTheCycle) {
   // Links 0-1 start green together, link 2 (the protected left) earlier: two stages.
   const SignalPlan p = protected_left_plan();
