@@ -15,45 +15,75 @@ double krauss(double gap_m, double obstacle_m_s, double b, double reaction_s) {
   return -bt + std::sqrt(bt * bt + obstacle_m_s * obstacle_m_s + 2.0 * b * std::max(0.0, gap_m));
 }
 
-// The AV has to stop at its stop line: the signal stays red until after the AV would reach the
-// line at its speed, or it is yellow and the AV can still stop there braking comfortably (SUMO's
-// own rule for its drivers; a vehicle that cannot clears the junction during the yellow).
-bool must_stop_at_line(const Perception& p, const SafeFollowing& safety) {
-  if (!p.signal || p.distance_to_stop_line_m <= 0.0) return false;
-  const double v = p.speed_m_s, d = p.distance_to_stop_line_m;
+// The highest speed for the next step (of `step_s`) from which the AV, braking at `b` after it,
+// does not pass a stop line `d_m` ahead while its signal stays red, `red_for_s` more: it stops on
+// the line, or it is still moving, short of the line, when the green comes. SUMO switches its
+// signals at the start of a step, before the vehicles move: a green due in 0 s is green for the
+// next move, one due in 0.5 s for the move after.
+double stop_line_speed(double d_m, double red_for_s, double b, double step_s) {
+  const double red_moves = std::ceil(red_for_s / step_s - 1e-6);
+  if (red_moves < 1.0) return std::numeric_limits<double>::infinity();
+  const double braking_s = (red_moves - 1.0) * step_s;
+  const double stops = krauss(d_m, 0.0, b, step_s);
+  if (stops <= b * braking_s) return stops;
+  // Covers v·step + v·T − b·T²/2 until the green, braking all of T.
+  return (d_m + 0.5 * b * braking_s * braking_s) / (step_s + braking_s);
+}
+
+// The signal's bound on the next speed braking at `b`, +inf where there is none: past the line, on
+// green, and on a yellow the AV can no longer keep to that bound braking comfortably (SUMO's own
+// rule for its drivers: it clears the junction during the yellow). Asked at every step, so a
+// vehicle that did not brake in time is not held to a stop it cannot make.
+double signal_speed(const Perception& p, const SafeFollowing& safety, double b, double step_s) {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  if (!p.signal || p.distance_to_stop_line_m <= 0.0) return kNone;
+  const double d = p.distance_to_stop_line_m, red_for = p.signal->time_to_green_s;
   switch (p.signal->colour) {
     case spat::LinkColour::green:
-      return false;
-    case spat::LinkColour::yellow:
-      return v * v <= 2.0 * safety.decel_m_s2 * d;
+      return kNone;
+    case spat::LinkColour::yellow: {
+      const double comfortable = stop_line_speed(d, red_for, safety.decel_m_s2, step_s);
+      if (comfortable < p.speed_m_s - safety.decel_m_s2 * step_s) return kNone;
+      break;
+    }
     case spat::LinkColour::red:
-      return v * p.signal->time_to_green_s >= d;
+      break;
   }
-  return true;
+  return stop_line_speed(d, red_for, b, step_s);
+}
+
+// The highest speed for the next step from which the AV still stops behind its leader, braking at
+// `b` after `reaction_s` and the leader braking as hard, and keeps off a red stop line.
+double bound_speed(const Perception& p, const SafeFollowing& safety, double b, double reaction_s,
+                   double step_s) {
+  double bound = signal_speed(p, safety, b, step_s);
+  if (p.leader) {
+    bound = std::min(bound, krauss(p.leader->gap_m - safety.min_gap_m,
+                                   std::max(0.0, p.leader->speed_m_s), b, reaction_s));
+  }
+  return bound;
 }
 
 }  // namespace
 
-double safe_speed(const Perception& p, const SafeFollowing& safety) {
-  double bound = std::numeric_limits<double>::infinity();
-  if (p.leader) {
-    bound = krauss(p.leader->gap_m - safety.min_gap_m, std::max(0.0, p.leader->speed_m_s),
-                   safety.decel_m_s2, safety.reaction_s);
-  }
-  // The stop line does not brake unexpectedly: no reaction time, and no gap to keep.
-  if (must_stop_at_line(p, safety)) {
-    bound = std::min(bound, krauss(p.distance_to_stop_line_m, 0.0, safety.decel_m_s2, 0.0));
-  }
-  return bound;
+double safe_speed(const Perception& p, const SafeFollowing& safety, double step_s) {
+  return bound_speed(p, safety, safety.decel_m_s2, safety.reaction_s, step_s);
+}
+
+double emergency_speed(const Perception& p, const SafeFollowing& safety, double step_s) {
+  return bound_speed(p, safety, safety.max_decel_m_s2, step_s, step_s);
 }
 
 double keep_safe_speed(double accel_m_s2, const Perception& p, const SafeFollowing& safety,
                        double step_s) {
   const double v = p.speed_m_s;
-  const double bound = (safe_speed(p, safety) - v) / step_s;
-  // A command (control noise included) brakes at most comfortably; only the bound brakes harder.
-  const double commanded = std::max(accel_m_s2, -safety.decel_m_s2);
-  const double a = std::max(std::min(commanded, bound), -safety.max_decel_m_s2);
+  const auto to_reach = [&](double speed) { return (speed - v) / step_s; };
+  // Toward the safe speed, and whatever is commanded (control noise included), braking at most
+  // comfortably; harder only where the emergency bound asks.
+  double a =
+      std::max(std::min(accel_m_s2, to_reach(safe_speed(p, safety, step_s))), -safety.decel_m_s2);
+  a = std::min(a, to_reach(emergency_speed(p, safety, step_s)));
+  a = std::max(a, -safety.max_decel_m_s2);
   return std::max(a, -v / step_s);  // no reversing
 }
 

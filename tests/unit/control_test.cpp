@@ -250,7 +250,7 @@ TEST(SafeFollowing, SafeSpeedStopsBehindABrakingLeader) {
     for (double leader : {0.0, 5.0, 12.0}) {
       control::Perception p = approaching(10, 200, red_for(20));
       p.leader = control::Neighbour{gap, leader};
-      const double v = control::safe_speed(p, safety);
+      const double v = control::safe_speed(p, safety, 0.5);
       const double b = safety.decel_m_s2;
       const double own = v * safety.reaction_s + v * v / (2 * b);
       const double room = gap - safety.min_gap_m + leader * leader / (2 * b);
@@ -258,33 +258,49 @@ TEST(SafeFollowing, SafeSpeedStopsBehindABrakingLeader) {
     }
   }
   control::Perception free = approaching(10, 200, {spat::LinkColour::green, 0, 20, 20});
-  EXPECT_TRUE(std::isinf(control::safe_speed(free, safety)));
+  EXPECT_TRUE(std::isinf(control::safe_speed(free, safety, 0.5)));
 }
 
-// A red stop line the AV would reach before the green is a stopped obstacle with nothing to react
-// to: the bound is the speed from which braking at b stops exactly on the line.
+// A red stop line is a stopped obstacle with nothing to react to, until the green: the bound is the
+// speed from which, after the next step at that speed, braking at b stops exactly on the line, or
+// reaches it no earlier than the green.
 TEST(SafeFollowing, StopsAtARedLineItWouldReachBeforeTheGreen) {
   const control::SafeFollowing safety;
   const double b = safety.decel_m_s2;
-  EXPECT_NEAR(control::safe_speed(approaching(10, 30, red_for(20)), safety), std::sqrt(2 * b * 30),
-              1e-9);
-  // 30 m at 10 m/s takes 3 s: a green in 2 s is there first.
-  EXPECT_TRUE(std::isinf(control::safe_speed(approaching(10, 30, red_for(2)), safety)));
-  // 5 m before the line at 10 m/s: braking harder than comfortable, up to the emergency limit.
-  const double a = control::keep_safe_speed(2.0, approaching(10, 5, red_for(20)), safety, 0.5);
-  EXPECT_NEAR(10 + a * 0.5, std::sqrt(2 * b * 5), 1e-9);
+  const auto stops_within = [&](double v, double decel) { return v * 0.5 + v * v / (2 * decel); };
+  EXPECT_NEAR(stops_within(control::safe_speed(approaching(10, 30, red_for(20)), safety, 0.5), b),
+              30, 1e-9);
+  // 30 m at 10 m/s takes 3 s: a green in 2 s is there first, the AV keeps its speed.
+  EXPECT_DOUBLE_EQ(control::keep_safe_speed(0.0, approaching(10, 30, red_for(2)), safety, 0.5), 0);
+  // Half a step short of the line when the green comes: it only has to not pass it in this step.
+  const double just =
+      control::keep_safe_speed(0.0, approaching(9.91, 4.93, red_for(0.5)), safety, 0.5);
+  EXPECT_NEAR((9.91 + just * 0.5) * 0.5, 4.93, 1e-9);
+  EXPECT_GT(just, -0.2);
+  // A green due now is green for the next move: nothing to stop for.
+  EXPECT_DOUBLE_EQ(control::keep_safe_speed(1.0, approaching(9, 0.5, red_for(0)), safety, 0.5), 1);
+  // 15 m before the line at 10 m/s: down to the bound, braking less than comfortably.
+  const control::Perception near = approaching(10, 15, red_for(20));
+  const double gentle = control::keep_safe_speed(2.0, near, safety, 0.5);
+  EXPECT_NEAR(10 + gentle * 0.5, control::safe_speed(near, safety, 0.5), 1e-9);
+  EXPECT_GT(gentle, -b);
+  // 5.5 m before it: braking harder than comfortable, as the emergency bound asks.
+  const control::Perception late = approaching(10, 5.5, red_for(20));
+  const double hard = control::keep_safe_speed(2.0, late, safety, 0.5);
+  EXPECT_LT(hard, -b);
+  EXPECT_NEAR(stops_within(10 + hard * 0.5, safety.max_decel_m_s2), 5.5, 1e-9);
   // Past the line (inside the junction) there is nothing left to stop for.
-  EXPECT_TRUE(std::isinf(control::safe_speed(approaching(10, -1, red_for(20)), safety)));
+  EXPECT_TRUE(std::isinf(control::safe_speed(approaching(10, -1, red_for(20)), safety, 0.5)));
 }
 
-// A yellow is a stop line only while the AV can still stop there braking at b; closer, it clears
-// the junction during the yellow, as SUMO's drivers do.
+// A yellow is a stop line only while the AV can still keep to its bound braking at b; closer, it
+// clears the junction during the yellow, as SUMO's drivers do.
 TEST(SafeFollowing, StopsForAYellowOnlyWhileItComfortablyCan) {
   const control::SafeFollowing safety;
   const spat::MovementTiming yellow{spat::LinkColour::yellow, 5, 27, 3};
-  EXPECT_NEAR(control::safe_speed(approaching(10, 20, yellow), safety),
-              std::sqrt(2 * safety.decel_m_s2 * 20), 1e-9);
-  EXPECT_TRUE(std::isinf(control::safe_speed(approaching(10, 8, yellow), safety)));
+  const double v = control::safe_speed(approaching(10, 20, yellow), safety, 0.5);
+  EXPECT_NEAR(v * 0.5 + v * v / (2 * safety.decel_m_s2), 20, 1e-9);
+  EXPECT_TRUE(std::isinf(control::safe_speed(approaching(10, 8, yellow), safety, 0.5)));
 }
 
 TEST(SafeFollowing, LowersOnlyCommandsThatWouldBreakIt) {
@@ -292,25 +308,31 @@ TEST(SafeFollowing, LowersOnlyCommandsThatWouldBreakIt) {
   control::Perception p = approaching(10, 200, red_for(20));
   p.leader = control::Neighbour{60.0, 10.0};  // far ahead, same speed: anything goes
   EXPECT_DOUBLE_EQ(control::keep_safe_speed(2.0, p, safety, 0.5), 2.0);
-  p.leader = control::Neighbour{12.0, 0.0};  // stopped 12 m ahead: v_safe ≈ 5.8 m/s
+  p.leader = control::Neighbour{20.0, 0.0};  // stopped 20 m ahead: v_safe ≈ 8.8 m/s
+  EXPECT_NEAR(10 + control::keep_safe_speed(2.0, p, safety, 0.5) * 0.5,
+              control::safe_speed(p, safety, 0.5), 1e-9);
+  // Stopped 12 m ahead: v_safe ≈ 5.8 m/s, but braking comfortably still stops it in time.
+  p.leader = control::Neighbour{12.0, 0.0};
+  EXPECT_DOUBLE_EQ(control::keep_safe_speed(2.0, p, safety, 0.5), -safety.decel_m_s2);
+  p.leader = control::Neighbour{8.5, 0.0};  // cut in closer: harder, to keep the emergency bound
   const double a = control::keep_safe_speed(2.0, p, safety, 0.5);
-  EXPECT_NEAR(10 + a * 0.5, control::safe_speed(p, safety), 1e-9);
-  EXPECT_LT(a, -4.5);                       // harder than comfortable braking, to keep the bound
-  p.leader = control::Neighbour{2.0, 0.0};  // a vehicle cut in: emergency braking, no more
+  EXPECT_LT(a, -safety.decel_m_s2);
+  EXPECT_NEAR(10 + a * 0.5, control::emergency_speed(p, safety, 0.5), 1e-9);
+  p.leader = control::Neighbour{2.0, 0.0};  // touching: emergency braking, no more
   EXPECT_DOUBLE_EQ(control::keep_safe_speed(0.0, p, safety, 0.5), -safety.max_decel_m_s2);
   p.speed_m_s = 1.0;
   EXPECT_DOUBLE_EQ(control::keep_safe_speed(0.0, p, safety, 0.5), -2.0);  // stops, never reverses
 }
 
 // Control noise can push a command below the comfortable deceleration: the layer brakes harder
-// than that only where its bound asks.
+// than that only where its emergency bound asks.
 TEST(SafeFollowing, BrakesHarderThanComfortableOnlyForTheBound) {
   const control::SafeFollowing safety;
   const control::Perception free = approaching(10, 200, {spat::LinkColour::green, 0, 20, 20});
   EXPECT_DOUBLE_EQ(control::keep_safe_speed(-7.0, free, safety, 0.5), -safety.decel_m_s2);
   EXPECT_DOUBLE_EQ(control::keep_safe_speed(-3.0, free, safety, 0.5), -3.0);
   control::Perception close = free;
-  close.leader = control::Neighbour{8.0, 0.0};
+  close.leader = control::Neighbour{6.0, 0.0};
   EXPECT_LT(control::keep_safe_speed(-7.0, close, safety, 0.5), -safety.decel_m_s2);
 }
 
