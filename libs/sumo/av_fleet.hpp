@@ -3,7 +3,7 @@
 // reaches SUMO: setSpeed(v + a·dt) through the safety layer below (never Vehicle::setAcceleration:
 // in SUMO 1.15 it delivers about half the requested acceleration), or setSpeed(-1) to leave the
 // vehicle to SUMO's own driver model. Past its last signal an AV is handed back to SUMO for good.
-// The safety layer: every command, control noise included, first keeps the AV's safe speed behind
+// The safety layer: every command, control noise included, first passes the AV's own bounds behind
 // its leader and before a red stop line (control/safe_following.hpp); SUMO then applies it with its
 // other checks on (speed mode 26: the vehicle type's acceleration bound, right of way and no
 // passing a red light) and its own safe-speed check off, which would be the human drivers' IDM.
@@ -12,7 +12,7 @@
 // Commands SUMO still changes are counted as limited. A vehicle left to its driver model gets all
 // checks back, and brakes no harder than the layer's comfortable deceleration: the fleet sets it
 // as the AV type's emergency deceleration (SUMO's IDM would stop at up to 9 m/s² at a yellow
-// onset).
+// onset). That bound holds for a yielding AV too, whose speed SUMO's checks keep within it.
 #include <map>
 #include <optional>
 #include <set>

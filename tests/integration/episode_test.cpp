@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <libsumo/libsumo.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -254,31 +255,37 @@ TEST(Safety, RunningTheRedLightAndSlammingTheBrakesAreCounted) {
   fs::remove_all(road.dir);
 }
 
-// Always asks for 2.6 m/s², which the AV type (accel 1) cannot deliver: SUMO's checks hold every
-// such command back, and each is counted as limited.
-class FlatOut final : public control::Policy {
+// Always asks for the same acceleration: flat out, 2.6 m/s², is more than an AV type with accel 1
+// can deliver, so SUMO's checks hold every such command back and each is counted as limited.
+class Constant final : public control::Policy {
  public:
-  std::string name() const override { return "flat-out"; }
+  explicit Constant(double accel_m_s2) : accel_(accel_m_s2) {}
+  std::string name() const override { return "constant"; }
   std::optional<control::Decision> decide(const control::Perception&) override {
-    return control::Decision{2.6, 2.6, 0.0};
+    return control::Decision{accel_, accel_, 0.0};
   }
+
+ private:
+  double accel_;
 };
 
-struct FlatOutRun {
+struct CommandedRun {
   sumo::EpisodeResult result;
   long commands = 0;
 };
 
-// Runs the road's episode with every AV of type "av" commanded flat out through the safety layer.
-FlatOutRun run_flat_out(sumo::EpisodeSpec spec) {
+// Runs the episode with every AV of type "av" commanded `accel_m_s2` through the safety layer.
+CommandedRun run_commanded(sumo::EpisodeSpec spec, double accel_m_s2) {
   auto emissions = fleet_emissions();
   sumo::EpisodeRunner runner(simulation(), emissions);
-  FlatOut policy;
+  Constant policy(accel_m_s2);
   sumo::PolicyController controller(policy, "av", 0.5, control::SafeFollowing{});
-  FlatOutRun run{runner.run(spec, &controller), 0};
+  CommandedRun run{runner.run(spec, &controller), 0};
   run.commands = controller.commands();
   return run;
 }
+
+constexpr double kFlatOut_m_s2 = 2.6;
 
 TEST(Safety, CommandsSumoHoldsBackAreCountedAsLimited) {
   auto road = red_light_road("limited", "accel=\"1\" maxSpeed=\"30\"");
@@ -286,7 +293,7 @@ TEST(Safety, CommandsSumoHoldsBackAreCountedAsLimited) {
       << "<routes><vType id=\"av\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\" accel=\"1\"/>"
          "<vehicle id=\"v\" type=\"av\" depart=\"30\" departSpeed=\"0\" departPos=\"base\">"
          "<route edges=\"in out\"/></vehicle></routes>\n";
-  const auto run = run_flat_out(road.spec);
+  const auto run = run_commanded(road.spec, kFlatOut_m_s2);
   EXPECT_GT(run.commands, 10);
   EXPECT_GT(run.result.limited_commands, 10);
   EXPECT_LE(run.result.limited_commands, run.commands);
@@ -312,12 +319,85 @@ TEST(Safety, TheSafetyLayerStopsAFlatOutAvBehindAStoppedCar) {
     if (!leader.first.empty()) gap_at_end = leader.second + libsumo::Vehicle::getMinGap("v");
     return true;
   };
-  const auto run = run_flat_out(road.spec);
+  const auto run = run_commanded(road.spec, kFlatOut_m_s2);
   EXPECT_GT(run.commands, 100);
   EXPECT_EQ(run.result.collisions, 0);
   EXPECT_GE(gap_at_end, control::SafeFollowing{}.min_gap_m - 0.01);
   EXPECT_LE(gap_at_end, 10.0);  // it did close in: stopped right behind, not far back
   fs::remove_all(road.dir);
+}
+
+// A crossroads, its light held green for everyone: AV v cruises in from the west with priority
+// while a car from the north, which should have yielded, stands in the middle of the junction
+// across v's path. Near a junction with a foe inside, the fleet gives the AV all of SUMO's checks
+// back (speed mode 31), whose safe speed takes the car for a leader at the conflict point: v
+// waits, and nobody collides. (Here SUMO also reports the car as v's leader, so the AV's own layer
+// would stop it too; the rule is for the foes it does not report, as a left-turner in a0179-p100
+// of the paper suite was.)
+TEST(Safety, AnAvNearAJunctionAFoeIsCrossingWaitsForIt) {
+  const auto dir = temp_dir("foe");
+  std::ofstream(dir / "cross.nod.xml")
+      << "<nodes><node id=\"a\" x=\"0\" y=\"0\"/><node id=\"b\" x=\"300\" y=\"0\" "
+         "type=\"traffic_light\"/><node id=\"c\" x=\"400\" y=\"0\"/>"
+         "<node id=\"n\" x=\"300\" y=\"100\"/><node id=\"s\" x=\"300\" y=\"-100\"/></nodes>\n";
+  std::ofstream(dir / "cross.edg.xml")
+      << "<edges><edge id=\"in\" from=\"a\" to=\"b\" numLanes=\"1\" speed=\"10\"/>"
+         "<edge id=\"out\" from=\"b\" to=\"c\" numLanes=\"1\" speed=\"10\"/>"
+         "<edge id=\"north\" from=\"n\" to=\"b\" numLanes=\"1\" speed=\"10\"/>"
+         "<edge id=\"south\" from=\"b\" to=\"s\" numLanes=\"1\" speed=\"10\"/></edges>\n";
+  const auto built = run_process({"netconvert", "-n", "cross.nod.xml", "-e", "cross.edg.xml", "-o",
+                                  "cross.net.xml", "--xml-validation", "never"},
+                                 dir);
+  ASSERT_EQ(built.exit_code, 0) << built.output;
+  std::ofstream(dir / "cross.rou.xml")
+      << "<routes><vType id=\"human\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\"/>"
+         "<vType id=\"av\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\"/>"
+         "<vehicle id=\"f\" type=\"human\" depart=\"26\" departSpeed=\"10\" departPos=\"base\">"
+         "<route edges=\"north south\"/></vehicle>"
+         "<vehicle id=\"v\" type=\"av\" depart=\"33\" departSpeed=\"10\" departPos=\"160\">"
+         "<route edges=\"in out\"/></vehicle></routes>\n";
+  sumo::EpisodeSpec spec;
+  spec.net_file = dir / "cross.net.xml";
+  spec.route_file = dir / "cross.rou.xml";
+  spec.approach_edge = "in";
+  spec.timing = {0.5, 25.0, 100.0};
+  double slowest_before_junction = 1e9;
+  bool commanded = false, all_checks_near_foe = false;
+  spec.on_step = [&] {
+    for (const auto& tls : libsumo::TrafficLight::getIDList()) {
+      // Priority for v's approach, a permissive green (yield) for the foe's.
+      std::string state;
+      for (const auto& links : libsumo::TrafficLight::getControlledLinks(tls)) {
+        state += !links.empty() && links.front().fromLane == "in_0" ? 'G' : 'g';
+      }
+      libsumo::TrafficLight::setRedYellowGreenState(tls, state);
+    }
+    const auto ids = libsumo::Vehicle::getIDList();
+    if (std::find(ids.begin(), ids.end(), "f") != ids.end()) {
+      const std::string lane = libsumo::Vehicle::getLaneID("f");
+      if (lane.starts_with(":") &&
+          libsumo::Vehicle::getLanePosition("f") >= libsumo::Lane::getLength(lane) / 2) {
+        libsumo::Vehicle::setSpeedMode("f", 0);
+        libsumo::Vehicle::setSpeed("f", 0);  // stands across the junction from here on
+      }
+    }
+    if (std::find(ids.begin(), ids.end(), "v") != ids.end() &&
+        libsumo::Vehicle::getRoadID("v") == "in") {
+      slowest_before_junction = std::min(slowest_before_junction, libsumo::Vehicle::getSpeed("v"));
+      // The speed mode the fleet set for the coming step: commanded (26), then all of SUMO's
+      // checks (31) near the junction.
+      const int mode = libsumo::Vehicle::getSpeedMode("v");
+      commanded = commanded || mode == 26;
+      all_checks_near_foe = all_checks_near_foe || (commanded && mode == 31);
+    }
+    return true;
+  };
+  const auto run = run_commanded(spec, 0.0);  // cruising at 10 m/s
+  EXPECT_GT(run.commands, 10);
+  EXPECT_EQ(run.result.collisions, 0);
+  EXPECT_LT(slowest_before_junction, 0.1);  // it waited before the junction
+  EXPECT_TRUE(all_checks_near_foe);
+  fs::remove_all(dir);
 }
 
 // Leaves every AV to SUMO's driver model, as the nominal controller does in its IDM mode.
