@@ -38,6 +38,17 @@ fs::path temp_dir(const std::string& name) {
   return dir;
 }
 
+// Builds `name`.net.xml in `dir` with netconvert from plain node and edge XML.
+void build_network(const fs::path& dir, const std::string& name, const std::string& nodes,
+                   const std::string& edges) {
+  std::ofstream(dir / (name + ".nod.xml")) << "<nodes>" << nodes << "</nodes>\n";
+  std::ofstream(dir / (name + ".edg.xml")) << "<edges>" << edges << "</edges>\n";
+  const auto built = run_process({"netconvert", "-n", name + ".nod.xml", "-e", name + ".edg.xml",
+                                  "-o", name + ".net.xml", "--xml-validation", "never"},
+                                 dir);
+  EXPECT_EQ(built.exit_code, 0) << built.output;
+}
+
 TEST(SignalProgram, SumoRunsTheStatedGreenYellowAndRed) {
   scenario::SuiteConfig suite = scenario::load_suite(kSource / "configs/scenarios/paper.yaml");
   const auto dir = temp_dir("signals");
@@ -164,6 +175,14 @@ TEST(Episode, OneVehicleTripWorkedOutByHand) {
   fs::remove_all(dir);
 }
 
+// A 300 m road from a into signalised node b, and on 100 m to c.
+constexpr const char* kRoadNodes =
+    "<node id=\"a\" x=\"0\" y=\"0\"/><node id=\"b\" x=\"300\" y=\"0\" type=\"traffic_light\"/>"
+    "<node id=\"c\" x=\"400\" y=\"0\"/>";
+constexpr const char* kRoadEdges =
+    "<edge id=\"in\" from=\"a\" to=\"b\" numLanes=\"1\" speed=\"10\"/>"
+    "<edge id=\"out\" from=\"b\" to=\"c\" numLanes=\"1\" speed=\"10\"/>";
+
 // A 300 m road into a signalised node and 100 m beyond, its light held red; one vehicle of type
 // `type` departing at 30 s at 10 m/s. The safety counters must see exactly what is forced here.
 struct RedLightRoad {
@@ -174,16 +193,7 @@ struct RedLightRoad {
 RedLightRoad red_light_road(const std::string& name, const std::string& type_attributes) {
   RedLightRoad road{temp_dir(name), {}};
   const auto& dir = road.dir;
-  std::ofstream(dir / "road.nod.xml")
-      << "<nodes><node id=\"a\" x=\"0\" y=\"0\"/><node id=\"b\" x=\"300\" y=\"0\" "
-         "type=\"traffic_light\"/><node id=\"c\" x=\"400\" y=\"0\"/></nodes>\n";
-  std::ofstream(dir / "road.edg.xml")
-      << "<edges><edge id=\"in\" from=\"a\" to=\"b\" numLanes=\"1\" speed=\"10\"/>"
-         "<edge id=\"out\" from=\"b\" to=\"c\" numLanes=\"1\" speed=\"10\"/></edges>\n";
-  const auto built = run_process({"netconvert", "-n", "road.nod.xml", "-e", "road.edg.xml", "-o",
-                                  "road.net.xml", "--xml-validation", "never"},
-                                 dir);
-  EXPECT_EQ(built.exit_code, 0) << built.output;
+  build_network(dir, "road", kRoadNodes, kRoadEdges);
   std::ofstream(dir / "road.rou.xml")
       << "<routes><vType id=\"t\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\" "
       << type_attributes
@@ -336,19 +346,13 @@ TEST(Safety, TheSafetyLayerStopsAFlatOutAvBehindAStoppedCar) {
 // of the paper suite was.)
 TEST(Safety, AnAvNearAJunctionAFoeIsCrossingWaitsForIt) {
   const auto dir = temp_dir("foe");
-  std::ofstream(dir / "cross.nod.xml")
-      << "<nodes><node id=\"a\" x=\"0\" y=\"0\"/><node id=\"b\" x=\"300\" y=\"0\" "
-         "type=\"traffic_light\"/><node id=\"c\" x=\"400\" y=\"0\"/>"
-         "<node id=\"n\" x=\"300\" y=\"100\"/><node id=\"s\" x=\"300\" y=\"-100\"/></nodes>\n";
-  std::ofstream(dir / "cross.edg.xml")
-      << "<edges><edge id=\"in\" from=\"a\" to=\"b\" numLanes=\"1\" speed=\"10\"/>"
-         "<edge id=\"out\" from=\"b\" to=\"c\" numLanes=\"1\" speed=\"10\"/>"
-         "<edge id=\"north\" from=\"n\" to=\"b\" numLanes=\"1\" speed=\"10\"/>"
-         "<edge id=\"south\" from=\"b\" to=\"s\" numLanes=\"1\" speed=\"10\"/></edges>\n";
-  const auto built = run_process({"netconvert", "-n", "cross.nod.xml", "-e", "cross.edg.xml", "-o",
-                                  "cross.net.xml", "--xml-validation", "never"},
-                                 dir);
-  ASSERT_EQ(built.exit_code, 0) << built.output;
+  build_network(dir, "cross",
+                std::string(kRoadNodes) +
+                    "<node id=\"n\" x=\"300\" y=\"100\"/><node id=\"s\" x=\"300\" y=\"-100\"/>",
+                std::string(kRoadEdges) +
+                    "<edge id=\"north\" from=\"n\" to=\"b\" numLanes=\"1\" speed=\"10\"/>"
+                    "<edge id=\"south\" from=\"b\" to=\"s\" numLanes=\"1\" speed=\"10\"/>");
+  ASSERT_FALSE(::testing::Test::HasFailure());
   std::ofstream(dir / "cross.rou.xml")
       << "<routes><vType id=\"human\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\"/>"
          "<vType id=\"av\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\"/>"
