@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Chaos: one paced episode of the deployment (simulator, SPaT, nominal policy, emission monitor
-# with its dashboard) during which the policy, then the SPaT service, then the monitor are
+# with its dashboard) during which the monitor, then the policy, then the SPaT service are
 # killed with SIGKILL and restarted. Checks that the episode completes; that the AVs fell back
 # while their policy was gone and drove without a glide on stale timing while SPaT was gone,
 # with no more collisions than the undisturbed in-process run; that every trip the monitor had
@@ -45,6 +45,18 @@ wait_for "$work/policy.log" "SPaT of intersection .* received" 20 || fail "the p
 wait_for "$work/sim.log" "the policy service is up" 30 || fail "the simulator never saw the policy alive"
 sleep 3   # well into the episode
 
+# The monitor first: restarted early, it has the rest of the episode to go on recording trips.
+echo "== the emission monitor killed"
+for _ in $(seq 300); do   # until the monitor has recorded a trip, or the check would prove nothing
+  trips >"$work/before.txt"
+  [ -s "$work/before.txt" ] && break
+  sleep 0.1
+done
+[ -s "$work/before.txt" ] || fail "the monitor had recorded no trip before its death: the check proves nothing"
+kill -9 "$monitor_pid"
+sleep 1
+start_monitor monitor-b
+
 echo "== the policy killed"
 # A late first command may have made the simulator fall back and resume already: only what it
 # logs from now on counts.
@@ -65,16 +77,6 @@ wait_for "$work/policy-b.log" "SPaT of intersection .* is stale .*drive without 
 start_spat spat-b
 wait_for "$work/policy-b.log" "SPaT of intersection .* is back" 25 || fail "SPaT did not come back"
 
-echo "== the emission monitor killed"
-for _ in $(seq 300); do   # until the monitor has recorded a trip, or the check would prove nothing
-  trips >"$work/before.txt"
-  [ -s "$work/before.txt" ] && break
-  sleep 0.1
-done
-[ -s "$work/before.txt" ] || fail "the monitor had recorded no trip before its death: the check proves nothing"
-kill -9 "$monitor_pid"
-sleep 1
-start_monitor monitor-b
 wait "$sim_pid" || fail "the simulator did not finish the episode"
 kill -TERM "${pids[@]}" 2>/dev/null || true; wait 2>/dev/null || true; pids=()
 trips >"$work/after.txt"
