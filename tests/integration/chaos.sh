@@ -47,12 +47,13 @@ sleep 3   # well into the episode
 
 # The monitor first: restarted early, it has the rest of the episode to go on recording trips.
 echo "== the emission monitor killed"
-for _ in $(seq 300); do   # until the monitor has recorded a trip, or the check would prove nothing
+for _ in $(seq 300); do   # until the monitor has recorded some trips, or the check proves little
   trips >"$work/before.txt"
-  [ -s "$work/before.txt" ] && break
+  [ "$(wc -l <"$work/before.txt")" -ge 5 ] && break
   sleep 0.1
 done
-[ -s "$work/before.txt" ] || fail "the monitor had recorded no trip before its death: the check proves nothing"
+[ "$(wc -l <"$work/before.txt")" -ge 5 ] ||
+  fail "the monitor had recorded under 5 trips before its death: the check proves little"
 kill -9 "$monitor_pid"
 sleep 1
 start_monitor monitor-b
