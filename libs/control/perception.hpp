@@ -25,6 +25,10 @@ struct Perception {
   // The current lane does not continue the route: a lane change is due.
   bool needs_lane_change = false;
   std::optional<Neighbour> leader;
+  // The leader is past the stop line ahead: in the junction or beyond it. SUMO's leader can be a
+  // foe crossing the junction, at a gap that stands for the time it still needs to clear the
+  // conflict point (see safe_following.hpp).
+  bool leader_beyond_stop_line = false;
   std::optional<Neighbour> follower;
   std::optional<Neighbour> left_leader, left_follower, right_leader, right_follower;
   std::optional<spat::MovementTiming> signal;  // none once past the stop line or without SPaT

@@ -53,13 +53,21 @@ double signal_speed(const Perception& p, const SafeFollowing& safety, double b, 
 }
 
 // The highest speed for the next step from which the AV still stops behind its leader, braking at
-// `b` after `reaction_s` and the leader braking as hard, and keeps off a red stop line.
+// `b` after `reaction_s` and the leader braking as hard, and keeps off a red stop line. A leader
+// past the stop line binds no harder than a car standing on the line would: SUMO reports a foe
+// crossing or entering the junction as a leader at a gap that stands for the time the foe still
+// needs to clear the conflict point, which can put it metres before the line, where no vehicle
+// past the line can be.
 double bound_speed(const Perception& p, const SafeFollowing& safety, double b, double reaction_s,
                    double step_s) {
   double bound = signal_speed(p, safety, b, step_s);
   if (p.leader) {
-    bound = std::min(bound, krauss(p.leader->gap_m - safety.min_gap_m,
-                                   std::max(0.0, p.leader->speed_m_s), b, reaction_s));
+    double follow = krauss(p.leader->gap_m - safety.min_gap_m, std::max(0.0, p.leader->speed_m_s),
+                           b, reaction_s);
+    if (p.leader_beyond_stop_line && p.distance_to_stop_line_m > 0.0) {
+      follow = std::max(follow, krauss(p.distance_to_stop_line_m, 0.0, b, reaction_s));
+    }
+    bound = std::min(bound, follow);
   }
   return bound;
 }

@@ -3,11 +3,13 @@
 // its safe speed behind the leader, the speed from which it still stops behind it after a
 // reaction time if the leader brakes as hard as it (Krauss' safe speed, the kinematic bound of
 // SUMO's default car-following model), and to the speed from which it still stops at a red stop
-// line (SUMO's own red-light check would otherwise stop it dead on the line). Where it is above
-// that speed (a vehicle cut in, a leader braked harder than comfortable) it brakes toward it at
-// the comfortable deceleration, no harder, as long as the emergency bound holds: the same bounds
-// with emergency braking on both sides and a reaction of one control step, below which a
-// collision could no longer be ruled out. Only that bound brakes harder, up to `max_decel_m_s2`.
+// line (SUMO's own red-light check would otherwise stop it dead on the line); a leader past the
+// stop line (a foe crossing the junction, too) binds it no harder than a car standing on the
+// line. Where it is above that speed (a vehicle cut in, a leader braked harder than comfortable) it
+// brakes toward it at the comfortable deceleration, no harder, as long as the emergency bound
+// holds: the same bounds with emergency braking on both sides and a reaction of one control step,
+// below which a collision could no longer be ruled out. Only that bound brakes harder, up to
+// `max_decel_m_s2`.
 // It replaces SUMO's own safe-speed check for commanded AVs: that check is the vehicle type's
 // car-following model, here the human drivers' IDM, so it would hold every AV at a human's
 // comfortable headway and clip any learned action that follows closer than IDM would.

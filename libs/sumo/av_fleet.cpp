@@ -51,6 +51,12 @@ LocalPerception perceive(const std::string& id) {
   const auto next = vehicle.getNextTLS(id);
   if (!next.empty()) {
     p.distance_to_stop_line_m = next.front().dist;
+    // Where the AV's lane ends at the stop line (SUMO's signalised lanes do), a leader on any
+    // other lane is past the line.
+    constexpr double kTolerance_m = 0.1;
+    p.leader_beyond_stop_line =
+        p.leader && vehicle.getLaneID(leader.first) != lane &&
+        next.front().dist <= p.lane_length_m - vehicle.getLanePosition(id) + kTolerance_m;
     out.intersection_id = next.front().id;
     out.signal_group = next.front().tlIndex;
   }

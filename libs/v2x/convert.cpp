@@ -150,6 +150,7 @@ eco_msgs::v2x::PerceptionFrame to_message(const std::vector<sumo::LocalPerceptio
     m.intersection_id(l.intersection_id);
     m.signal_group(l.signal_group);
     m.leader(neighbour(p.leader));
+    m.leader_beyond_stop_line(p.leader_beyond_stop_line);
     m.follower(neighbour(p.follower));
     m.left_leader(neighbour(p.left_leader));
     m.left_follower(neighbour(p.left_follower));
@@ -180,6 +181,7 @@ Rejection from_message(const eco_msgs::v2x::Perception& m, sumo::LocalPerception
   p.lane_length_m = m.lane_length_m();
   p.lane_index = m.lane_index();
   p.needs_lane_change = m.needs_lane_change();
+  p.leader_beyond_stop_line = m.leader_beyond_stop_line();
   for (auto r :
        {neighbour(m.leader(), p.leader, "leader"), neighbour(m.follower(), p.follower, "follower"),
         neighbour(m.left_leader(), p.left_leader, "left leader"),

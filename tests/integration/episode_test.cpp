@@ -337,6 +337,64 @@ TEST(Safety, TheSafetyLayerStopsAFlatOutAvBehindAStoppedCar) {
   fs::remove_all(road.dir);
 }
 
+// A crossroads: the road of red_light_road, `road_lanes` lanes wide (with more than one, as many
+// lanes back the other way, for a wide junction), crossed at its light by a one-lane road from
+// the north (edge "north") to the south. Human f comes from the north, departing at 26 s at
+// 10 m/s; AV v from the west, on the rightmost lane, departing at `v_depart_s` and
+// `v_depart_pos_m` at 10 m/s. SUMO signal states, set every step: `v_state` for the links from
+// v's road, `f_state` for the others.
+struct Crossroads {
+  fs::path dir;
+  sumo::EpisodeSpec spec;
+};
+
+Crossroads crossroads(const std::string& name, double v_depart_s, double v_depart_pos_m,
+                      char v_state, char f_state, int road_lanes = 1) {
+  Crossroads cross{temp_dir(name), {}};
+  const auto& dir = cross.dir;
+  const std::string lanes = std::to_string(road_lanes);
+  build_network(
+      dir, "cross",
+      std::string(kRoadNodes) +
+          "<node id=\"n\" x=\"300\" y=\"100\"/><node id=\"s\" x=\"300\" y=\"-100\"/>",
+      "<edge id=\"in\" from=\"a\" to=\"b\" numLanes=\"" + lanes +
+          "\" speed=\"10\"/><edge id=\"out\" from=\"b\" to=\"c\" numLanes=\"" + lanes +
+          "\" speed=\"10\"/><edge id=\"back_in\" from=\"c\" to=\"b\" numLanes=\"" + lanes +
+          "\" speed=\"10\"/><edge id=\"back_out\" from=\"b\" to=\"a\" numLanes=\"" + lanes +
+          "\" speed=\"10\"/>"
+          "<edge id=\"north\" from=\"n\" to=\"b\" numLanes=\"1\" speed=\"10\"/>"
+          "<edge id=\"south\" from=\"b\" to=\"s\" numLanes=\"1\" speed=\"10\"/>");
+  std::ofstream(dir / "cross.rou.xml")
+      << "<routes><vType id=\"human\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\"/>"
+         "<vType id=\"av\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\"/>"
+         "<vehicle id=\"f\" type=\"human\" depart=\"26\" departSpeed=\"10\" departPos=\"base\">"
+         "<route edges=\"north south\"/></vehicle>"
+         "<vehicle id=\"v\" type=\"av\" depart=\""
+      << v_depart_s << "\" departSpeed=\"10\" departLane=\"0\" departPos=\"" << v_depart_pos_m
+      << "\"><route edges=\"in out\"/></vehicle></routes>\n";
+  cross.spec.net_file = dir / "cross.net.xml";
+  cross.spec.route_file = dir / "cross.rou.xml";
+  cross.spec.approach_edge = "in";
+  cross.spec.av_type = "av";
+  cross.spec.timing = {0.5, 25.0, 100.0};
+  cross.spec.on_step = [v_state, f_state] {
+    for (const auto& tls : libsumo::TrafficLight::getIDList()) {
+      std::string state;
+      for (const auto& links : libsumo::TrafficLight::getControlledLinks(tls)) {
+        state += !links.empty() && links.front().fromLane.starts_with("in_") ? v_state : f_state;
+      }
+      libsumo::TrafficLight::setRedYellowGreenState(tls, state);
+    }
+    return true;
+  };
+  return cross;
+}
+
+bool in_network(const std::string& vehicle) {
+  const auto ids = libsumo::Vehicle::getIDList();
+  return std::find(ids.begin(), ids.end(), vehicle) != ids.end();
+}
+
 // A crossroads, its light held green for everyone: AV v cruises in from the west with priority
 // while a car from the north, which should have yielded, stands in the middle of the junction
 // across v's path. Near a junction with a foe inside, the fleet gives the AV all of SUMO's checks
@@ -345,39 +403,15 @@ TEST(Safety, TheSafetyLayerStopsAFlatOutAvBehindAStoppedCar) {
 // would stop it too; the rule is for the foes it does not report, as a left-turner in a0179-p100
 // of the paper suite was.)
 TEST(Safety, AnAvNearAJunctionAFoeIsCrossingWaitsForIt) {
-  const auto dir = temp_dir("foe");
-  build_network(dir, "cross",
-                std::string(kRoadNodes) +
-                    "<node id=\"n\" x=\"300\" y=\"100\"/><node id=\"s\" x=\"300\" y=\"-100\"/>",
-                std::string(kRoadEdges) +
-                    "<edge id=\"north\" from=\"n\" to=\"b\" numLanes=\"1\" speed=\"10\"/>"
-                    "<edge id=\"south\" from=\"b\" to=\"s\" numLanes=\"1\" speed=\"10\"/>");
+  // Priority for v's approach, a permissive green (yield) for the foe's.
+  auto cross = crossroads("foe", 33, 160, 'G', 'g');
   ASSERT_FALSE(::testing::Test::HasFailure());
-  std::ofstream(dir / "cross.rou.xml")
-      << "<routes><vType id=\"human\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\"/>"
-         "<vType id=\"av\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\"/>"
-         "<vehicle id=\"f\" type=\"human\" depart=\"26\" departSpeed=\"10\" departPos=\"base\">"
-         "<route edges=\"north south\"/></vehicle>"
-         "<vehicle id=\"v\" type=\"av\" depart=\"33\" departSpeed=\"10\" departPos=\"160\">"
-         "<route edges=\"in out\"/></vehicle></routes>\n";
-  sumo::EpisodeSpec spec;
-  spec.net_file = dir / "cross.net.xml";
-  spec.route_file = dir / "cross.rou.xml";
-  spec.approach_edge = "in";
-  spec.timing = {0.5, 25.0, 100.0};
+  auto& spec = cross.spec;
   double slowest_before_junction = 1e9;
   bool commanded = false, all_checks_near_foe = false;
-  spec.on_step = [&] {
-    for (const auto& tls : libsumo::TrafficLight::getIDList()) {
-      // Priority for v's approach, a permissive green (yield) for the foe's.
-      std::string state;
-      for (const auto& links : libsumo::TrafficLight::getControlledLinks(tls)) {
-        state += !links.empty() && links.front().fromLane == "in_0" ? 'G' : 'g';
-      }
-      libsumo::TrafficLight::setRedYellowGreenState(tls, state);
-    }
-    const auto ids = libsumo::Vehicle::getIDList();
-    if (std::find(ids.begin(), ids.end(), "f") != ids.end()) {
+  spec.on_step = [&, signals = spec.on_step] {
+    signals();
+    if (in_network("f")) {
       const std::string lane = libsumo::Vehicle::getLaneID("f");
       if (lane.starts_with(":") &&
           libsumo::Vehicle::getLanePosition("f") >= libsumo::Lane::getLength(lane) / 2) {
@@ -385,8 +419,7 @@ TEST(Safety, AnAvNearAJunctionAFoeIsCrossingWaitsForIt) {
         libsumo::Vehicle::setSpeed("f", 0);  // stands across the junction from here on
       }
     }
-    if (std::find(ids.begin(), ids.end(), "v") != ids.end() &&
-        libsumo::Vehicle::getRoadID("v") == "in") {
+    if (in_network("v") && libsumo::Vehicle::getRoadID("v") == "in") {
       slowest_before_junction = std::min(slowest_before_junction, libsumo::Vehicle::getSpeed("v"));
       // The speed mode the fleet set for the coming step: commanded (26), then all of SUMO's
       // checks (31) near the junction.
@@ -401,7 +434,46 @@ TEST(Safety, AnAvNearAJunctionAFoeIsCrossingWaitsForIt) {
   EXPECT_EQ(run.result.collisions, 0);
   EXPECT_LT(slowest_before_junction, 0.1);  // it waited before the junction
   EXPECT_TRUE(all_checks_near_foe);
-  fs::remove_all(dir);
+  fs::remove_all(cross.dir);
+}
+
+// The other way round, as at a side road's green in the paper suite: f waits near its line until
+// 40 s, then starts across the wide junction on its green while v cruises toward its red. As f
+// enters the junction, SUMO reports it as v's leader 0 m ahead (a gap that stands for the time f
+// needs to clear v's path) while v is still 30 m before its line; the AV's layer braked v at
+// 9 m/s² for it. v stops on its line, braking no harder than comfortable, and runs no red.
+TEST(Safety, AnAvBeforeItsRedLineIsNotBrakedHardByAFoeCrossingOnItsGreen) {
+  auto cross = crossroads("crossing", 40, 233, 'r', 'G', 4);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  auto& spec = cross.spec;
+  bool foe_ahead_far_from_line = false;
+  double v_stopped_at = -1.0;
+  spec.on_step = [&, signals = spec.on_step] {
+    signals();
+    if (in_network("f")) {
+      const bool held =
+          libsumo::Simulation::getTime() < 40.0 && libsumo::Vehicle::getRoadID("f") == "north" &&
+          libsumo::Lane::getLength("north_0") - libsumo::Vehicle::getLanePosition("f") < 25.0;
+      libsumo::Vehicle::setSpeed("f", held ? 0.0 : -1.0);
+    }
+    if (in_network("v") && libsumo::Vehicle::getRoadID("v") == "in") {
+      const double to_line =
+          libsumo::Lane::getLength("in_0") - libsumo::Vehicle::getLanePosition("v");
+      const auto leader = libsumo::Vehicle::getLeader("v", 250.0);
+      foe_ahead_far_from_line =
+          foe_ahead_far_from_line || (leader.first == "f" && leader.second < 5.0 && to_line > 20.0);
+      if (libsumo::Vehicle::getSpeed("v") < 0.01) v_stopped_at = to_line;
+    }
+    return true;
+  };
+  const auto run = run_commanded(spec, 0.0);  // cruising at 10 m/s
+  EXPECT_TRUE(foe_ahead_far_from_line);       // the test's premise
+  EXPECT_EQ(run.result.av_emergency_brakes, 0);
+  EXPECT_EQ(run.result.red_light_violations, 0);
+  EXPECT_EQ(run.result.collisions, 0);
+  EXPECT_GE(v_stopped_at, 0.0);
+  EXPECT_LT(v_stopped_at, 1.0);  // on its line
+  fs::remove_all(cross.dir);
 }
 
 // Leaves every AV to SUMO's driver model, as the nominal controller does in its IDM mode.

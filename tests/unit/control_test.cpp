@@ -293,6 +293,44 @@ TEST(SafeFollowing, StopsAtARedLineItWouldReachBeforeTheGreen) {
   EXPECT_TRUE(std::isinf(control::safe_speed(approaching(10, -1, red_for(20)), safety, 0.5)));
 }
 
+// SUMO reports a foe crossing the junction as a leader a few metres ahead of an AV that is still
+// far from its stop line (the gap stands for the foe's time to clear the conflict point). A
+// leader past the line binds no harder than a car standing on the line, on red and on green.
+TEST(SafeFollowing, ALeaderPastTheStopLineBindsNoHarderThanACarOnTheLine) {
+  const control::SafeFollowing safety;
+  const spat::MovementTiming green{spat::LinkColour::green, 0, 20, 20};
+  for (const auto& signal : {red_for(20), green}) {
+    control::Perception p = approaching(9, 27, signal);
+    p.leader = control::Neighbour{3.6, 2.6};
+    p.leader_beyond_stop_line = true;
+    control::Perception on_line = p;
+    on_line.leader = control::Neighbour{27 + safety.min_gap_m, 0.0};
+    on_line.leader_beyond_stop_line = false;
+    EXPECT_DOUBLE_EQ(control::safe_speed(p, safety, 0.5),
+                     control::safe_speed(on_line, safety, 0.5));
+    EXPECT_DOUBLE_EQ(control::keep_safe_speed(0.0, p, safety, 0.5), 0.0);  // room to spare
+    // The same leader in the AV's lane, before the line, brakes it harder than comfortable.
+    control::Perception in_lane = p;
+    in_lane.leader_beyond_stop_line = false;
+    EXPECT_LT(control::keep_safe_speed(0.0, in_lane, safety, 0.5), -safety.decel_m_s2);
+  }
+  // Near the line the AV brakes to stop on it, comfortably while it still can.
+  control::Perception near = approaching(9, 12, green);
+  near.leader = control::Neighbour{0.0, 1.0};
+  near.leader_beyond_stop_line = true;
+  const double a = control::keep_safe_speed(0.0, near, safety, 0.5);
+  EXPECT_LT(a, 0.0);
+  EXPECT_GE(a, -safety.decel_m_s2);
+  // A leader past the line that is further than the line binds as it is.
+  control::Perception far = approaching(9, 12, green);
+  far.leader = control::Neighbour{20.0, 0.0};
+  far.leader_beyond_stop_line = true;
+  control::Perception far_in_lane = far;
+  far_in_lane.leader_beyond_stop_line = false;
+  EXPECT_DOUBLE_EQ(control::safe_speed(far, safety, 0.5),
+                   control::safe_speed(far_in_lane, safety, 0.5));
+}
+
 // A yellow is a stop line only while the AV can still keep to its bound braking at b; closer, it
 // clears the junction during the yellow, as SUMO's drivers do.
 TEST(SafeFollowing, StopsForAYellowOnlyWhileItComfortablyCan) {
