@@ -18,8 +18,9 @@ endif()
 
 option(ECO_BUILD_TESTS "Build the test suite" ON)
 option(ECO_BUILD_BENCHMARKS "Build the benchmarks" ON)
-# The `fuzz` preset: the libraries, the libFuzzer targets and the unit tests (clang, ASan, UBSan).
-option(ECO_FUZZ "Build the libFuzzer targets and unit tests instead of the services and tests" OFF)
+# The `fuzz` preset: the libraries, the services, the libFuzzer targets, the unit tests and the
+# integration tests listed in tests/integration/{in_process,services}.cmake (clang, ASan, UBSan).
+option(ECO_FUZZ "Build the sanitizer tree: fuzz targets and the tests that run sanitized" OFF)
 
 # The shared data of the paper's group (NeuralMOVES weights). Default: the checkout's sibling.
 set(ECO_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder holding data/neuralmoves")
@@ -45,15 +46,17 @@ set_target_properties(sumo::libtraci PROPERTIES IMPORTED_LOCATION "${TRACICPP_LI
 add_subdirectory(idl)
 add_subdirectory(libs)
 if(ECO_FUZZ)
-  # The sanitizer tree: the fuzz targets, the unit tests and the in-process integration tests on
-  # the same ASan and UBSan libraries, so that running them sanitized costs only their own
-  # compilation.
+  # The sanitizer tree: the fuzz targets, the unit tests, the in-process integration tests and the
+  # services with the integration tests that start them, on the same ASan and UBSan libraries, so
+  # that running them sanitized costs only their own compilation.
   enable_testing()
   add_subdirectory(tests/fuzz)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests/unit)
   include(tests/integration/in_process.cmake)
+  add_subdirectory(services)
+  include(tests/integration/services.cmake)
   return()
 endif()
 add_subdirectory(services)

@@ -3,38 +3,13 @@ add_test(NAME cli_end_to_end
 set_tests_properties(cli_end_to_end PROPERTIES LABELS integration TIMEOUT 600)
 
 include(${CMAKE_CURRENT_LIST_DIR}/in_process.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/services.cmake)
 
-add_test(NAME dds_deployment
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_deployment.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
-set_tests_properties(dds_deployment PROPERTIES LABELS integration TIMEOUT 600)
 add_test(NAME simulator_gui
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simulator_gui.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(simulator_gui PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME chaos COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/chaos.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(chaos PROPERTIES LABELS integration TIMEOUT 600)
-
-# The real eco-emission-monitor process on real DDS (loopback), fed by a test publisher.
-add_executable(emission_monitor_test emission_monitor_test.cpp)
-target_link_libraries(emission_monitor_test PRIVATE eco_fleet_monitor_node PkgConfig::HTTPLIB
-                                                    nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(
-  emission_monitor_test PRIVATE ECO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                                ECO_NEURALMOVES_DIR="${ECO_NEURALMOVES_DIR}"
-                                ECO_MONITOR_EXE="$<TARGET_FILE:eco-emission-monitor>")
-add_dependencies(emission_monitor_test eco-emission-monitor)
-gtest_discover_tests(emission_monitor_test PROPERTIES LABELS integration TIMEOUT 60
-                     DISCOVERY_TIMEOUT 60)
-
-add_executable(launch_integration_test launch_test.cpp)
-target_link_libraries(launch_integration_test PRIVATE GTest::gtest_main)
-target_compile_definitions(launch_integration_test PRIVATE ECO_LAUNCH="$<TARGET_FILE:eco-launch>"
-                                                           ECO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(launch_integration_test eco-launch)
-gtest_discover_tests(launch_integration_test PROPERTIES LABELS integration TIMEOUT 30 DISCOVERY_TIMEOUT 60)
-
-add_test(NAME training
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/training.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
-set_tests_properties(training PROPERTIES LABELS integration TIMEOUT 300)
 
 add_test(NAME training_netns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/training_netns.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})

@@ -1,11 +1,17 @@
 # Shared by the tests that run the deployed services over loopback DDS (sourced): a work folder
 # cleaned up with every started process, the tiny suite, and starters for the SPaT and policy
-# services on the caller's domain. Expects bin, src and domain set.
+# services on the caller's domain; on exit, any sanitizer report in the services' logs fails the
+# test. Expects bin, src and domain set.
+# shellcheck source=sanitizer_reports.sh
+source "$src/tests/integration/sanitizer_reports.sh"
 work="$(mktemp -d)"
 pids=()
 cleanup() {
+  local status=$?
   for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
+  sanitizer_reports "$work" || status=1
   if [ -n "${ECO_TEST_KEEP:-}" ]; then echo "work folder kept: $work" >&2; else rm -rf "$work"; fi
+  exit "$status"
 }
 trap cleanup EXIT
 fail() { echo "FAIL: $*" >&2; for f in "$work"/*.log; do echo "== $f"; tail -8 "$f"; done >&2; exit 1; }

@@ -12,7 +12,16 @@ build="$1"
 src="$2"
 trainer="$build/services/trainer/eco-trainer"
 work="$(mktemp -d)"
-trap 'pkill -9 -f "eco-rollout-worker --config $work" 2>/dev/null || true; [ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
+# shellcheck source=sanitizer_reports.sh
+source "$src/tests/integration/sanitizer_reports.sh"
+cleanup() {
+  local status=$?
+  pkill -9 -f "eco-rollout-worker --config $work" 2>/dev/null || true
+  sanitizer_reports "$work" || status=1
+  [ -n "${KEEP:-}" ] || rm -rf "$work"
+  exit "$status"
+}
+trap cleanup EXIT
 domain=$((200 + $$ % 16))   # its own range of DDS domains (tests/CMakeLists.txt)
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
