@@ -67,7 +67,6 @@ struct SumoApi {
   };
 
   struct VehicleTypeCalls {
-    double (*getEmergencyDecel)(const std::string& type_id);
     void (*setEmergencyDecel)(const std::string& type_id, double decel_m_s2);
   };
   SimulationCalls simulation;

@@ -49,7 +49,6 @@ const SumoApi& table_of() {
           },
       .vehicletype =
           {
-              .getEmergencyDecel = &VehicleType::getEmergencyDecel,
               .setEmergencyDecel = &VehicleType::setEmergencyDecel,
           },
       .trafficlight =
