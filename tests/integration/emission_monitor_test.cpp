@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,6 +26,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "dds/participant.hpp"
@@ -53,11 +55,24 @@ constexpr std::uint64_t kLastTick = 39;  // 20 s simulated
 constexpr double kWindowS = 5.0;
 constexpr std::uint64_t kRejected = 7;  // bad samples the episode carries, see synthetic_episode
 
-// Each test case runs in its own process (gtest_discover_tests): a domain of its own, so that
-// tests run in parallel (and other people's DDS tests on this host) do not cross-talk.
+// Each test case runs in its own process (gtest_discover_tests) and needs a domain no other
+// test case running at the same time uses, or their monitors hear each other's episodes. Process
+// ids modulo the range do collide, so a domain is claimed with a lock file, held until the
+// process exits; the search starts at a pid-chosen domain so that claims rarely contend.
 int test_domain() {
   if (const char* d = std::getenv("ECO_TEST_DOMAIN")) return std::atoi(d);
-  return 99 + static_cast<int>(::getpid() % 41);  // its range (tests/CMakeLists.txt)
+  constexpr int kFirst = 99, kCount = 41;  // its range (tests/CMakeLists.txt)
+  const int start = static_cast<int>(::getpid() % kCount);
+  for (int i = 0; i < kCount; ++i) {
+    const int domain = kFirst + (start + i) % kCount;
+    const fs::path lock = fs::temp_directory_path() /
+                          ("eco_emission_monitor_test_domain_" + std::to_string(domain) + ".lock");
+    const int fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) continue;
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return domain;  // fd stays open: the claim holds
+    ::close(fd);
+  }
+  throw std::runtime_error("every DDS domain of emission_monitor_test is claimed");
 }
 
 bool poll_until(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
