@@ -46,17 +46,18 @@ set_target_properties(sumo::libtraci PROPERTIES IMPORTED_LOCATION "${TRACICPP_LI
 add_subdirectory(idl)
 add_subdirectory(libs)
 if(ECO_FUZZ)
-  # The sanitizer tree: the fuzz targets, the unit tests, the in-process integration tests and the
-  # services with the integration tests that start them, on the same ASan and UBSan libraries, so
-  # that running them sanitized costs only their own compilation.
+  # The sanitizer tree: the fuzz targets, the services, the unit, integration and browser tests,
+  # on the same ASan and UBSan libraries, so that running them sanitized costs only their own
+  # compilation. Not the benchmarks.
   enable_testing()
   add_subdirectory(tests/fuzz)
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  add_subdirectory(tests/unit)
-  include(tests/integration/in_process.cmake)
+  include(tests/sanitizers/environment.cmake)
   add_subdirectory(services)
-  include(tests/integration/services.cmake)
+  add_subdirectory(tests/unit)
+  add_subdirectory(tests/integration)
+  add_subdirectory(tests/browser)
   return()
 endif()
 add_subdirectory(services)

@@ -9,8 +9,8 @@
 #   deploy/eco.sh eval      install + build, then IDM and the nominal controller evaluated on the
 #                           default suite, printing their tables
 #   deploy/eco.sh test      install + build, then every test (ctest), and in the sanitizer tree
-#                           (CMake preset fuzz: clang, ASan, UBSan) the unit, in-process and service
-#                           integration tests again and the fuzz targets (a bounded, seeded run)
+#                           (CMake preset fuzz: clang, ASan, UBSan) every test again, services
+#                           included, and the fuzz targets (a bounded, seeded run)
 #   deploy/eco.sh fuzz [S]  install, then each fuzz target for S seconds (default 300), new
 #                           inputs and any crash kept under out/fuzz/
 #   deploy/eco.sh bench     install + build, then the benchmarks (full suite: slow)

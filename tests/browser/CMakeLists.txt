@@ -3,4 +3,5 @@
 add_test(NAME dashboard_browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_browser.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_SOURCE_DIR})
-set_tests_properties(dashboard_browser PROPERTIES LABELS browser TIMEOUT 300)
+set_tests_properties(dashboard_browser PROPERTIES LABELS browser TIMEOUT 300
+                                                  ENVIRONMENT "${services_environment}")

@@ -1,13 +1,6 @@
-# The integration tests that run SUMO inside the test process and start no service: built in the
-# release tree and again in the sanitizer tree (the `fuzz` preset), where they run real SUMO
-# episodes under ASan and UBSan.
+# The integration tests that run SUMO inside the test process and start no service.
 add_executable(episode_test ${CMAKE_CURRENT_LIST_DIR}/episode_test.cpp)
 target_link_libraries(episode_test PRIVATE eco_eval GTest::gtest_main)
 target_compile_definitions(episode_test PRIVATE ECO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-set(in_process_environment "")
-if(ECO_FUZZ)
-  set(in_process_environment
-      "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0")
-endif()
 gtest_discover_tests(episode_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS integration ENVIRONMENT "${in_process_environment}")

@@ -1,19 +1,9 @@
-# The integration tests that start the services as real processes over loopback DDS: built in the
-# release tree and again in the sanitizer tree (the `fuzz` preset), where every service runs under
-# ASan and UBSan. Between them they start every service: the simulator, SPaT and policy services
-# and `eco-eval --transport dds` (dds_deployment), the emission monitor, the launcher, and the
-# trainer with its rollout workers.
-set(services_environment "")
-set(fast_dds_environment "")
-if(ECO_FUZZ)
-  # Fast DDS 2.9 deletes the statistics readers and writers it allocates (StatisticsReaderImpl,
-  # StatisticsWriterImpl) through RTPSReader and RTPSWriter, types of another size: a mismatch
-  # inside the library, on every participant's shutdown, that ASan would otherwise abort on.
-  set(fast_dds_environment "ASAN_OPTIONS=new_delete_type_mismatch=0")
-  # The script tests run SUMO too: in_process.cmake's leak suppressions (included before this).
-  set(services_environment "${in_process_environment}" "${fast_dds_environment}")
-endif()
-
+# The integration tests that start the services as real processes, over loopback DDS or from the
+# command line. Between them they start every service: the simulator, SPaT and policy services
+# and `eco-eval --transport dds` (dds_deployment), the emission monitor, the launcher, the trainer
+# with its rollout workers (training, on two hosts in training_netns), all of them killed and
+# restarted (chaos), the secure deployment (dds_security), sumo-gui (simulator_gui), eco-report
+# (report), and eco-scenarios and eco-eval from the command line (cli_end_to_end, robustness).
 add_test(NAME dds_deployment COMMAND ${CMAKE_CURRENT_LIST_DIR}/dds_deployment.sh ${CMAKE_BINARY_DIR}
                                      ${CMAKE_SOURCE_DIR})
 set_tests_properties(dds_deployment PROPERTIES LABELS integration TIMEOUT 600
@@ -43,3 +33,42 @@ add_test(NAME training COMMAND ${CMAKE_CURRENT_LIST_DIR}/training.sh ${CMAKE_BIN
                                ${CMAKE_SOURCE_DIR})
 set_tests_properties(training PROPERTIES LABELS integration TIMEOUT 300
                                          ENVIRONMENT "${services_environment}")
+
+add_test(NAME chaos COMMAND ${CMAKE_CURRENT_LIST_DIR}/chaos.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(chaos PROPERTIES LABELS integration TIMEOUT 600 ENVIRONMENT "${services_environment}")
+
+add_test(NAME cli_end_to_end COMMAND ${CMAKE_CURRENT_LIST_DIR}/cli_end_to_end.sh ${CMAKE_BINARY_DIR}
+                                     ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_end_to_end PROPERTIES LABELS integration TIMEOUT 600
+                                               ENVIRONMENT "${services_environment}")
+
+add_test(NAME robustness COMMAND ${CMAKE_CURRENT_LIST_DIR}/robustness.sh ${CMAKE_BINARY_DIR}
+                                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(robustness PROPERTIES LABELS integration TIMEOUT 300
+                                           ENVIRONMENT "${services_environment}")
+
+# DDS Security: the keystore, the secure deployment's results, intruders and a packet capture.
+add_executable(dds_probe ${CMAKE_CURRENT_LIST_DIR}/dds_probe.cpp)
+target_link_libraries(dds_probe PRIVATE eco_dds CLI11::CLI11)
+add_test(NAME dds_security
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/dds_security.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE:dds_probe>)
+set_tests_properties(dds_security PROPERTIES LABELS integration TIMEOUT 600
+                                              ENVIRONMENT "${security_environment}")
+add_test(NAME dds_security_capture
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/dds_security_capture.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(dds_security_capture PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77
+                                                      ENVIRONMENT "${security_environment}")
+
+add_test(NAME simulator_gui
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/simulator_gui.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(simulator_gui PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77
+                         ENVIRONMENT "${services_environment}")
+
+add_test(NAME training_netns
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/training_netns.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(training_netns PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77
+                         ENVIRONMENT "${services_environment}")
+
+add_test(NAME report COMMAND ${CMAKE_CURRENT_LIST_DIR}/report.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(report PROPERTIES LABELS integration TIMEOUT 120 ENVIRONMENT "${services_environment}")
