@@ -30,10 +30,8 @@ x-service: &service
       shared: ../../shared
     args:
       NEURALMOVES_DIR: data/neuralmoves
-  # DDS discovery over loopback and multicast needs the host's network; Fast DDS then sees one
-  # host and uses shared memory between the services, which needs the host's IPC namespace too.
+  # DDS over loopback (configs/dds/loopback.xml) needs the host's network.
   network_mode: host
-  ipc: host
   stop_grace_period: 10s
   # Secure mode (DDS Security): the keystore of deploy/keystore.sh, each service in its own
   # enclave; empty runs open. In a container the path is the container's: mount the keystore.

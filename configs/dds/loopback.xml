@@ -1,32 +1,33 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- One machine: shared memory, and UDP on 127.0.0.1 only (nothing leaves the host).
+<!-- One machine: UDP on 127.0.0.1 only (nothing leaves the host). No shared-memory transport:
+     a participant killed with SIGKILL leaves its shared-memory port behind, and when its restart
+     opens the same port (the same participant id) Fast DDS 2.9 may clean the old segment away
+     while the peers still write into it, so the restarted service discovers its peers but never
+     receives a sample (eProsima/Fast-DDS issues 2811, 5053; seen in the chaos test with a
+     restarted policy). A socket dies with its process, and a restart binds the port afresh.
      The per-topic QoS are the same as in the sibling profile; only transports and discovery
      differ. Keep them in step when a topic is added. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
       <transport_descriptor>
-        <transport_id>shm</transport_id>
-        <type>SHM</type>
-        <!-- One tick of a large fleet is a burst of a thousand vehicle states and a perception
-             frame of a few hundred KB: the defaults (512 KB, 512 messages per port) overflow, and
-             a reliable writer then resends only after its next heartbeat, a stall of a whole
-             heartbeat period (1,400 ms at p99 with 1,000 AVs). -->
-        <segment_size>4194304</segment_size>
-        <port_queue_capacity>4096</port_queue_capacity>
-      </transport_descriptor>
-      <transport_descriptor>
         <transport_id>udp_loopback</transport_id>
         <type>UDPv4</type>
         <interfaceWhiteList><address>127.0.0.1</address></interfaceWhiteList>
         <!-- Unicast discovery reaches participant ids 0..31 on this host (the default is 4). -->
         <maxInitialPeersRange>32</maxInitialPeersRange>
+        <!-- One tick of a large fleet is a burst of a thousand vehicle states and a perception
+             frame of a few hundred KB: with the default socket buffers (208 KB) the burst
+             overflows, and a reliable writer resends only after its next heartbeat (p99 of the
+             control loop 18 ms instead of 6 ms at 1,000 AVs). Linux caps them at
+             net.core.rmem_max and wmem_max. -->
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
     <participant profile_name="eco_participant">
       <rtps>
         <userTransports>
-          <transport_id>shm</transport_id>
           <transport_id>udp_loopback</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>

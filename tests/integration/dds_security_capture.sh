@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # What an eavesdropper on the wire sees: the deployment's DDS traffic captured on loopback with
-# tshark (capture filter on the domain's RTPS ports), once open and once secure, over UDP only
-# (shared memory never shows on an interface). Known plaintext: an AV's id (in its perception,
+# tshark (capture filter on the domain's RTPS ports), once open and once secure, over the
+# loopback profile (UDP on 127.0.0.1). Known plaintext: an AV's id (in its perception,
 # the clock's AV list and its commands) and the policy's name "nominal" (in every command); both
 # must be in the open capture and nowhere in the secure one, which must hold as much RTPS
 # traffic, in SEC_* submessages. Needs root (packet capture) and tshark;
@@ -19,16 +19,6 @@ source "$src/tests/integration/security_lib.sh"
 ks="$work/keystore"
 "$keystore" create "$ks" >/dev/null
 
-# The loopback profile without its shared-memory transport.
-udp="$work/udp-loopback.xml"
-python3 - "$src/configs/dds/loopback.xml" "$udp" <<'PY'
-import re, sys
-xml = open(sys.argv[1]).read()
-xml, n1 = re.subn(r"\s*<transport_descriptor>\s*<transport_id>shm</transport_id>.*?</transport_descriptor>", "", xml, flags=re.S)
-xml, n2 = re.subn(r"\s*<transport_id>shm</transport_id>", "", xml)
-assert n1 == 1 and n2 == 1, (n1, n2)
-open(sys.argv[2], "w").write(xml)
-PY
 # RTPS ports of a domain (DDS-RTPS 9.6.1.1): 7400 + 250·domain + offsets below 250.
 first=$((7400 + 250 * domain))
 filter="udp portrange $first-$((first + 249))"
@@ -45,10 +35,10 @@ capture() {  # mode pcap: one episode, services over UDP only, captured on lo
   local tshark_pid=$!
   for _ in $(seq 100); do grep -q "Capturing on" "$work/tshark-$mode.log" && break; sleep 0.1; done
   grep -q "Capturing on" "$work/tshark-$mode.log" || fail "tshark did not start capturing"
-  start_spat "spat-$mode" --profiles "$udp"
-  start_policy "policy-$mode" --profiles "$udp" --spat-wait-ms 600000
+  start_spat "spat-$mode"
+  start_policy "policy-$mode" --spat-wait-ms 600000
   wait_for "$work/policy-$mode.log" "the SPaT service is up" 120 || fail "the $mode policy never matched the SPaT service"
-  run_simulator "sim-$mode" "$work/$mode.csv" --profiles "$udp" --deadline-ms 60000 || fail "the $mode simulator failed"
+  run_simulator "sim-$mode" "$work/$mode.csv" --deadline-ms 60000 || fail "the $mode simulator failed"
   stop_services
   sleep 0.5
   kill -INT "$tshark_pid"; wait "$tshark_pid" || true
