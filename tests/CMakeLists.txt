@@ -4,6 +4,7 @@
 #   1-19 dashboard_browser    20-44 dds_security     45-79 chaos     80-98 dds_security_capture
 #   99-139 emission_monitor_test   140-179 dds_deployment   180-199 simulator_gui
 #   200-215 training          216-231 training_netns (its local run; the hosts' own namespaces use 7)
+#   232 dds_delivery_test (its cases take turns)
 include(sanitizers/environment.cmake)
 add_subdirectory(unit)
 add_subdirectory(integration)

@@ -1,6 +1,7 @@
 #pragma once
 // A DDS domain participant configured from the project's XML QoS profiles, with typed writers
 // and readers whose QoS comes from the profile named after their topic.
+#include <algorithm>
 #include <chrono>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -12,12 +13,14 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "dds/checked_type.hpp"
+#include "dds/delivery.hpp"
 #include "dds/error.hpp"
 
 namespace eco::dds {
@@ -75,24 +78,30 @@ class Writer {
   eprosima::fastdds::dds::DataWriter* writer_;
 };
 
+// How a reader's samples reach its thread. on_take: they wait in the DDS history until take().
+// on_arrival: the receive thread takes them at once (ArrivalQueue), which halves the wake-ups of
+// a thread blocked in wait(); for the readers a lockstep tick waits on.
+enum class Delivery { on_take, on_arrival };
+
 template <typename T, typename PubSubType>
 class Reader {
  public:
-  Reader(Participant& participant, const std::string& topic)
-      : participant_(participant),
-        reader_(participant.subscriber()->create_datareader_with_profile(
-            participant.topic(topic,
-                              eprosima::fastdds::dds::TypeSupport(new CheckedType<PubSubType>())),
-            topic)) {
-    if (reader_ == nullptr) throw DdsError("cannot create a reader on " + topic);
-  }
+  Reader(Participant& participant, const std::string& topic, Delivery delivery = Delivery::on_take)
+      : Reader(participant, topic,
+               delivery == Delivery::on_arrival ? std::make_unique<ArrivalQueue<T>>() : nullptr) {}
+  // Every sample goes to `handle` on DDS's receive thread (SampleHandler); take() and wait()
+  // see none.
+  Reader(Participant& participant, const std::string& topic, std::function<void(const T&)> handle)
+      : Reader(participant, topic, std::make_unique<SampleHandler<T>>(std::move(handle))) {}
   ~Reader() { participant_.subscriber()->delete_datareader(reader_); }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;
 
   // Every valid sample received since the last call.
   std::vector<T> take() {
+    if (arrivals_) return arrivals_->take();
     std::vector<T> out;
+    if (listener_) return out;  // a handler has them
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&sample, &info) ==
@@ -103,6 +112,7 @@ class Reader {
   }
   // Blocks until a sample is unread or the timeout passes; true when one is.
   bool wait(std::chrono::nanoseconds timeout) {
+    if (arrivals_) return arrivals_->wait(timeout);
     const auto s = std::chrono::duration_cast<std::chrono::seconds>(timeout);
     const auto ns = timeout - s;
     return reader_->wait_for_unread_message(eprosima::fastrtps::Duration_t(
@@ -115,7 +125,28 @@ class Reader {
   }
 
  private:
+  Reader(Participant& participant, const std::string& topic,
+         std::unique_ptr<eprosima::fastdds::dds::DataReaderListener> listener)
+      : participant_(participant),
+        listener_(std::move(listener)),
+        arrivals_(dynamic_cast<ArrivalQueue<T>*>(listener_.get())),
+        reader_(participant.subscriber()->create_datareader_with_profile(
+            participant.topic(topic,
+                              eprosima::fastdds::dds::TypeSupport(new CheckedType<PubSubType>())),
+            topic, listener_.get(),
+            listener_ ? eprosima::fastdds::dds::StatusMask::data_available()
+                      : eprosima::fastdds::dds::StatusMask::none())) {
+    if (reader_ == nullptr) throw DdsError("cannot create a reader on " + topic);
+    if (arrivals_) {
+      arrivals_->set_capacity(
+          static_cast<std::size_t>(std::max(reader_->get_qos().resource_limits().max_samples, 1)));
+    }
+  }
+
   Participant& participant_;
+  // Outlives reader_, whose listener it is.
+  std::unique_ptr<eprosima::fastdds::dds::DataReaderListener> listener_;
+  ArrivalQueue<T>* arrivals_;  // listener_, when it is a queue
   eprosima::fastdds::dds::DataReader* reader_;
 };
 

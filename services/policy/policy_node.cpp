@@ -73,8 +73,8 @@ PolicyNode::PolicyNode(const PolicyConfig& config, VehicleFilter filter)
       filter_(std::move(filter)),
       policy_(make_policy(config)),
       participant_(config.dds),
-      perception_(participant_, dds::topics::kPerception),
-      spat_(participant_, dds::topics::kSpat),
+      perception_(participant_, dds::topics::kPerception, dds::Delivery::on_arrival),
+      spat_(participant_, dds::topics::kSpat, dds::Delivery::on_arrival),
       commands_(participant_, dds::topics::kCommand),
       instance_(instance_name()) {
   if (!config_.follow_run.empty()) weights_.emplace(participant_, dds::topics::kPolicyWeights);

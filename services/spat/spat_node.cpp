@@ -1,6 +1,7 @@
 #include "spat_node.hpp"
 
 #include <iostream>
+#include <thread>
 
 #include "dds/topics.hpp"
 #include "service/runtime.hpp"
@@ -22,30 +23,31 @@ SpatNode::SpatNode(const SpatConfig& config)
     : config_(config),
       channel_(config.impairments),
       participant_(config.dds),
-      states_(participant_, dds::topics::kSignalController),
-      spat_(participant_, dds::topics::kSpat) {}
+      spat_(participant_, dds::topics::kSpat),
+      states_(participant_, dds::topics::kSignalController,
+              [this](const eco_msgs::sim::SignalController& m) { broadcast(m); }) {}
 
-std::optional<spat::SpatFrame> SpatNode::process(const spat::ControllerState& state,
-                                                 std::uint64_t tick, double time_s) {
-  return channel_.pass(spat::encode_spat(state, tick, time_s), tick);
+// On DDS's receive thread: the SPaT of a tick goes out the moment its signal states arrive, the
+// hop on the control loop's path that matters most (the policies wait for it).
+void SpatNode::broadcast(const eco_msgs::sim::SignalController& message) {
+  std::lock_guard lock(mutex_);
+  spat::ControllerState state;
+  if (const auto why = v2x::from_message(message, state)) {
+    if (rejected_++ % 100 == 0)
+      std::cerr << "eco-spat: refused a controller state: " << *why << "\n";
+    return;
+  }
+  if (auto frame = channel_.pass(spat::encode_spat(state, message.tick(), message.time_s()),
+                                 message.tick())) {
+    spat_.write(v2x::to_message(*frame));
+  }
 }
 
 void SpatNode::run(const std::filesystem::path& health_file) {
   service::HealthFile health(health_file);
   while (!service::stop_requested()) {
     health.beat();
-    if (!states_.wait(std::chrono::milliseconds(200))) continue;
-    for (const auto& message : states_.take()) {
-      spat::ControllerState state;
-      if (const auto why = v2x::from_message(message, state)) {
-        if (rejected_++ % 100 == 0)
-          std::cerr << "eco-spat: refused a controller state: " << *why << "\n";
-        continue;
-      }
-      if (auto frame = process(state, message.tick(), message.time_s())) {
-        spat_.write(v2x::to_message(*frame));
-      }
-    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
 }
 

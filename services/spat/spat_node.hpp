@@ -3,6 +3,7 @@
 // optional delay, loss and timing noise for robustness experiments.
 #include <cstdint>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 
 #include "dds/participant.hpp"
@@ -26,17 +27,18 @@ class SpatNode {
   // Serves until stop is requested.
   void run(const std::filesystem::path& health_file);
 
-  // One controller state in, the SPaT frame to broadcast out (none when dropped or delayed).
-  std::optional<spat::SpatFrame> process(const spat::ControllerState& state, std::uint64_t tick,
-                                         double time_s);
-
  private:
+  // One controller state in, its SPaT frame out (none when the impairments drop or delay it).
+  void broadcast(const eco_msgs::sim::SignalController& message);
+
   SpatConfig config_;
+  std::mutex mutex_;  // over channel_ and rejected_, should DDS deliver from two threads
   spat::ImpairedChannel channel_;
-  dds::Participant participant_;
-  dds::Reader<eco_msgs::sim::SignalController, eco_msgs::sim::SignalControllerPubSubType> states_;
-  dds::Writer<eco_msgs::v2x::Spat, eco_msgs::v2x::SpatPubSubType> spat_;
   long rejected_ = 0;
+  dds::Participant participant_;
+  dds::Writer<eco_msgs::v2x::Spat, eco_msgs::v2x::SpatPubSubType> spat_;
+  // Last: its handler uses every member above, and it goes first when the node does.
+  dds::Reader<eco_msgs::sim::SignalController, eco_msgs::sim::SignalControllerPubSubType> states_;
 };
 
 }  // namespace eco::spat_service

@@ -31,6 +31,13 @@ add_dependencies(emission_monitor_test eco-emission-monitor)
 gtest_discover_tests(emission_monitor_test DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS integration TIMEOUT 60 ENVIRONMENT "${fast_dds_environment}")
 
+# The DDS readers' delivery modes, on real DDS (loopback) within the test process.
+add_executable(dds_delivery_test ${CMAKE_CURRENT_LIST_DIR}/dds_delivery_test.cpp)
+target_link_libraries(dds_delivery_test PRIVATE eco_dds GTest::gtest_main)
+target_compile_definitions(dds_delivery_test PRIVATE ECO_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(dds_delivery_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS integration TIMEOUT 60 ENVIRONMENT "${fast_dds_environment}")
+
 add_executable(launch_integration_test ${CMAKE_CURRENT_LIST_DIR}/launch_test.cpp)
 target_link_libraries(launch_integration_test PRIVATE GTest::gtest_main)
 target_compile_definitions(launch_integration_test PRIVATE ECO_LAUNCH="$<TARGET_FILE:eco-launch>"
