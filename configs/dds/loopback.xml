@@ -5,8 +5,16 @@
      while the peers still write into it, so the restarted service discovers its peers but never
      receives a sample (eProsima/Fast-DDS issues 2811, 5053; seen in the chaos test with a
      restarted policy). A socket dies with its process, and a restart binds the port afresh.
-     The per-topic QoS are the same as in the sibling profile; only transports and discovery
-     differ. Keep them in step when a topic is added. -->
+     The per-topic QoS are those of the sibling profile (udp.xml) but for the reliability of the
+     three topics of the lockstep tick (perception, command, signal_controller): BEST_EFFORT here.
+     A reliable writer keeps books per sample and reader (a heartbeat on every sample, a timer
+     that wakes its event thread, acknowledgements back), which on two cores cost about a fifth
+     of the deployment's steps/s; loopback with 4 MB socket buffers does not drop datagrams, and
+     a tick's sample is worth something only before the simulator's deadline anyway: one lost
+     all the same is a counted miss and its AVs fall back. SPaT stays RELIABLE and
+     TRANSIENT_LOCAL: Fast DDS 2.9 gives a late-joining best-effort reader no history, and a
+     policy that matched the SPaT service after the first tick's frame went out needs it.
+     Keep the rest in step with udp.xml when a topic is added. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
@@ -159,7 +167,7 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
-    <!-- eco/v2x/perception: one frame per tick with every AV's perception, one instance per simulator -->
+    <!-- eco/v2x/perception: one frame per tick with every AV's perception, one instance per simulator; best effort (above) -->
     <data_writer profile_name="eco/v2x/perception">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
@@ -171,11 +179,11 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
-    <!-- eco/v2x/perception: one frame per tick with every AV's perception, one instance per simulator -->
+    <!-- eco/v2x/perception: one frame per tick with every AV's perception, one instance per simulator; best effort (above) -->
     <data_reader profile_name="eco/v2x/perception">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
@@ -187,12 +195,12 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
     <!-- eco/control/command: one batch per policy process and tick, one instance per policy process
-         (an on-board unit is one: thousands of them) -->
+         (an on-board unit is one: thousands of them); best effort (above) -->
     <data_writer profile_name="eco/control/command">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
@@ -205,12 +213,12 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
     <!-- eco/control/command: one batch per policy process and tick, one instance per policy process
-         (an on-board unit is one: thousands of them) -->
+         (an on-board unit is one: thousands of them); best effort (above) -->
     <data_reader profile_name="eco/control/command">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
@@ -223,7 +231,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
@@ -261,7 +269,7 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
-    <!-- eco/sim/signal_controller: raw controller state for the SPaT service -->
+    <!-- eco/sim/signal_controller: raw controller state for the SPaT service; best effort (above) -->
     <data_writer profile_name="eco/sim/signal_controller">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
@@ -274,11 +282,11 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_writer>
-    <!-- eco/sim/signal_controller: raw controller state for the SPaT service -->
+    <!-- eco/sim/signal_controller: raw controller state for the SPaT service; best effort (above) -->
     <data_reader profile_name="eco/sim/signal_controller">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>2</depth></historyQos>
@@ -291,7 +299,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
