@@ -77,7 +77,8 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
   // After step() SUMO's clock has advanced by dt while the states it reports, including the
   // vehicles inserted in that step at their insertion position, belong to the step's start time
   // (what SUMO's own outputs label them with). All bookkeeping uses that state time.
-  for (long k = 0; (static_cast<double>(k) + 0.5) * dt < end; ++k) {
+  const auto step_runs = [&](long k) { return (static_cast<double>(k) + 0.5) * dt < end; };
+  for (long k = 0; step_runs(k); ++k) {
     const double upcoming = static_cast<double>(k) * dt;
     const bool measured = upcoming + 0.5 * dt >= timing.warmup_s;
     const bool controlled = controller != nullptr && measured;
@@ -85,7 +86,10 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
     if (measured) safety.before_step();
     simulation.step();
     if (measured) safety.after_step();
-    if (controlled) controller->after_step();
+    if (controlled) {
+      controller->after_step();
+      if (step_runs(k + 1)) controller->prepare_next_step(static_cast<double>(k + 1) * dt);
+    }
     const double now = simulation.getTime() - dt;
     ++result.steps;
     result.vehicle_updates += vehicle.getIDCount();

@@ -42,6 +42,11 @@ class AvController {
   virtual void before_step(double time_s) = 0;
   // After a measured step, with SUMO's state at the step's end (a learner's rewards).
   virtual void after_step() {}
+  // After after_step() when the next step is measured too, before the runner's own bookkeeping
+  // of the step (trips, emissions), which leaves SUMO's state as it is: a controller whose
+  // decisions are made elsewhere (over DDS) sends the next step's inputs here, so that deciding
+  // overlaps with the bookkeeping instead of following it.
+  virtual void prepare_next_step(double /*time_s*/) {}
   // Commands the safety layer limited so far (see AvFleet).
   virtual long limited_commands() const { return 0; }
 };

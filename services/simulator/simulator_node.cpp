@@ -57,7 +57,7 @@ DdsLockstep::DdsLockstep(const SimulatorConfig& config, dds::Participant& partic
       states_(participant, dds::topics::kVehicleState),
       clock_(participant, dds::topics::kClock),
       maps_(participant, dds::topics::kMap),
-      commands_(participant, dds::topics::kCommand) {
+      commands_(participant, dds::topics::kCommand, dds::Delivery::on_arrival) {
   if (config.fallback == "nominal") {
     fallback_ = std::make_unique<control::NominalPolicy>(config.evaluation.nominal);
   }
@@ -223,7 +223,9 @@ void DdsLockstep::report_fallback(std::size_t fell_back, std::size_t avs) {
   }
 }
 
-void DdsLockstep::before_step(double /*time_s*/) {
+// Perceives the AVs and publishes the tick: its signal states, the perception frame that the
+// policies answer, the vehicle states and the clock.
+void DdsLockstep::open_tick() {
   if (!lights_loaded_) {
     lights_.load();
     lights_loaded_ = true;
@@ -231,10 +233,21 @@ void DdsLockstep::before_step(double /*time_s*/) {
   }
   policies_.update(commands_.matched());
   spat_service_.update(signals_.matched());
-  const double now = sumo::api().simulation.getTime();
   std::vector<sumo::LocalPerception> avs;
   for (const auto& id : fleet_.controllable()) avs.push_back(sumo::perceive(id));
-  publish_tick(avs, now);
+  publish_tick(avs, sumo::api().simulation.getTime());
+  opened_ = OpenTick{tick_, std::move(avs)};
+}
+
+// SUMO's state after a step is the next tick's: the tick goes out now, and the policies decide
+// while the episode runner does its bookkeeping of the step.
+void DdsLockstep::prepare_next_step(double /*time_s*/) { open_tick(); }
+
+void DdsLockstep::before_step(double /*time_s*/) {
+  if (!opened_ || opened_->tick != tick_) open_tick();  // the first tick of the episode
+  std::vector<sumo::LocalPerception> avs = std::move(opened_->avs);
+  opened_.reset();
+  const double now = sumo::api().simulation.getTime();
   const auto commands = avs.empty() ? decltype(collect_commands(avs)){} : collect_commands(avs);
   std::optional<std::map<std::string, spat::SpatFrame>> spat;  // for the nominal fallback only
   std::size_t fell_back = 0;

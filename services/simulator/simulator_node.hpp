@@ -55,11 +55,13 @@ class DdsLockstep final : public sumo::AvController {
   DdsLockstep(const SimulatorConfig& config, dds::Participant& participant, std::string episode_id);
   void before_step(double time_s) override;
   void after_step() override;
+  void prepare_next_step(double time_s) override;
   long limited_commands() const override { return fleet_.limited_commands(); }
   const LockstepCounts& counts() const { return counts_; }
   void wait_for_policy();
 
  private:
+  void open_tick();
   void publish_signals();
   void publish_tick(const std::vector<sumo::LocalPerception>& avs, double now);
   void publish_maps();
@@ -75,6 +77,12 @@ class DdsLockstep final : public sumo::AvController {
   std::unique_ptr<control::Policy> fallback_;
   std::uint64_t tick_ = 0;
   std::optional<std::uint64_t> signals_sent_;  // the tick whose signal states are out
+  // The tick published and not yet stepped, with the perceptions its commands answer.
+  struct OpenTick {
+    std::uint64_t tick;
+    std::vector<sumo::LocalPerception> avs;
+  };
+  std::optional<OpenTick> opened_;
   // The peers of the lockstep, logged when they come and go.
   dds::PeerWatch policies_{"eco-simulator", "the policy service"};
   dds::PeerWatch spat_service_{"eco-simulator", "the SPaT service"};
