@@ -115,11 +115,18 @@ void PolicyNode::absorb_spat() {
 
 void PolicyNode::serve_tick(const eco_msgs::v2x::PerceptionFrame& frame) {
   const std::uint64_t tick = frame.tick();
+  if (frame.episode_id() == episode_id_ && last_answer_ && last_answer_->tick() == tick) {
+    // The simulator sent the tick again: the answer may have been lost. The same answer: a tick
+    // is decided once.
+    commands_.write(*last_answer_);
+    return;
+  }
   if (frame.episode_id() != episode_id_) {
     // A new episode: the SPaT held belongs to the old one, except frames of this episode's
     // first ticks that may have arrived before its first perception. Keep those no newer than
     // this tick.
     episode_id_ = frame.episode_id();
+    last_answer_.reset();
     for (auto& [id, frames] : recent_spat_) {
       std::erase_if(frames, [&](const auto& f) { return f.first > tick; });
     }
@@ -185,6 +192,7 @@ void PolicyNode::serve_tick(const eco_msgs::v2x::PerceptionFrame& frame) {
     vehicles_served_.insert(local.vehicle_id);
   }
   commands_.write(batch);
+  last_answer_ = std::move(batch);
 }
 
 const spat::SpatFrame* PolicyNode::usable_spat(const std::string& intersection, std::uint64_t tick,

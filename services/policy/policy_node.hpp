@@ -70,6 +70,7 @@ class PolicyNode {
   // when the perception frames' episode changes.
   std::map<std::string, std::map<std::uint64_t, spat::SpatFrame>> recent_spat_;
   std::string episode_id_;
+  std::optional<eco_msgs::control::CommandBatch> last_answer_;  // of episode_id_
   long rejected_ = 0;
   long stale_spat_ = 0;
   long without_spat_ = 0;            // commands computed without SPaT (missing or too old)

@@ -129,8 +129,8 @@ int run(const Request& r) {
   std::cout << "episode " << episode_id << ": " << result.steps << " steps, commands applied "
             << counts.applied << ", missed " << counts.missed << ", invalid " << counts.invalid
             << ", duplicated " << counts.duplicated << ", stale SPaT " << counts.stale_spat
-            << ", co2 " << result.metrics.co2_g_per_veh << " g/veh, collisions "
-            << result.collisions << "\n";
+            << ", ticks resent " << counts.resent << ", co2 " << result.metrics.co2_g_per_veh
+            << " g/veh, collisions " << result.collisions << "\n";
   if (!r.out.empty()) {
     const eco::eval::EvalRow row{entry, r.method_label, r.seed, result};
     eco::write_file_atomically(

@@ -30,6 +30,7 @@ SimulatorConfig load_simulator_config(const std::filesystem::path& file) {
   }
   c.evaluation = eval::load_eval_config(evaluation);
   c.deadline_ms = static_cast<int>(root.integer_or("deadline_ms", {1, 60000}, c.deadline_ms));
+  c.resend_ms = static_cast<int>(root.integer_or("resend_ms", {1, 60000}, c.resend_ms));
   c.fallback = root.choice_or("fallback", {"idm", "nominal"}, c.fallback);
   c.max_accel_m_s2 = root.number_or("max_accel_m_s2", {0.1, 20}, c.max_accel_m_s2);
   c.max_decel_m_s2 = root.number_or("max_decel_m_s2", {0.1, 20}, c.max_decel_m_s2);
@@ -115,11 +116,22 @@ void DdsLockstep::publish_maps() {
 
 // The signal states of the coming tick, from which eco-spat computes its SPaT.
 void DdsLockstep::publish_signals() {
-  if (signals_sent_ == tick_) return;
+  if (sent_.tick == tick_) return;
   const double now = sumo::api().simulation.getTime();
-  for (const auto& [id, state] : lights_.states())
-    signals_.write(v2x::to_message(state, tick_, now));
-  signals_sent_ = tick_;
+  sent_ = SentTick{tick_, {}, std::nullopt};
+  for (const auto& [id, state] : lights_.states()) {
+    sent_.signals.push_back(v2x::to_message(state, tick_, now));
+    signals_.write(sent_.signals.back());
+  }
+}
+
+// The tick's signal states and perception frame once more, for a peer that lost them (best
+// effort on loopback) or had not yet matched this simulator when they went out (an episode's
+// first tick). eco-spat and the policies answer a repeat with what they answered before.
+void DdsLockstep::resend_tick() {
+  for (const auto& s : sent_.signals) signals_.write(s);
+  if (sent_.perception) perception_.write(*sent_.perception);
+  ++counts_.resent;
 }
 
 // Right after SUMO's step the signals of the next tick are known: sent now, eco-spat turns them
@@ -136,8 +148,10 @@ void DdsLockstep::after_step() {
 void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, double now) {
   const auto& vehicle = sumo::api().vehicle;
   publish_signals();
-  if (!avs.empty())
-    perception_.write(v2x::to_message(avs, {kSimulationId, episode_id_, tick_, now}));
+  if (!avs.empty()) {
+    sent_.perception = v2x::to_message(avs, {kSimulationId, episode_id_, tick_, now});
+    perception_.write(*sent_.perception);
+  }
   // Gathering every vehicle's state costs SUMO a lookup per vehicle and value, and the topic is
   // volatile: without a reader (an evaluation through the deployment has no monitor) there is no
   // one to tell.
@@ -177,11 +191,17 @@ std::map<std::string, eco_msgs::control::ActuationCommand> DdsLockstep::collect_
   std::set<std::string> waiting;
   for (const auto& a : avs) waiting.insert(a.vehicle_id);
   std::map<std::string, eco_msgs::control::ActuationCommand> valid;
+  std::set<std::string> answered;  // the policy processes whose batch for this tick is in
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.deadline_ms);
+  const auto resend_after = std::chrono::milliseconds(config_.resend_ms);
+  auto quiet_since = std::chrono::steady_clock::now();
   while (!waiting.empty()) {
     for (const auto& batch : commands_.take()) {
       if (batch.tick() < tick_) continue;  // late answer to an earlier tick: already fell back
+      // A second batch of one process for this tick answers a resent frame: the same commands.
+      if (batch.tick() == tick_ && !answered.insert(batch.policy_instance()).second) continue;
+      quiet_since = std::chrono::steady_clock::now();
       for (const auto& c : batch.commands()) {
         if (const auto why =
                 v2x::check_command(c, tick_, config_.max_accel_m_s2, config_.max_decel_m_s2)) {
@@ -197,9 +217,14 @@ std::map<std::string, eco_msgs::control::ActuationCommand> DdsLockstep::collect_
         if (waiting.erase(c.vehicle_id()) == 1) valid[c.vehicle_id()] = c;
       }
     }
-    const auto left = deadline - std::chrono::steady_clock::now();
-    if (waiting.empty() || left <= std::chrono::nanoseconds(0)) break;
-    commands_.wait(std::min<std::chrono::nanoseconds>(left, std::chrono::milliseconds(5)));
+    const auto now = std::chrono::steady_clock::now();
+    if (waiting.empty() || now >= deadline) break;
+    if (now - quiet_since >= resend_after) {
+      resend_tick();
+      quiet_since = now;
+    }
+    commands_.wait(std::min<std::chrono::nanoseconds>(
+        {deadline - now, quiet_since + resend_after - now, std::chrono::milliseconds(5)}));
   }
   return valid;
 }

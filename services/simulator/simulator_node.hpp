@@ -27,6 +27,8 @@ struct SimulatorConfig {
   dds::ParticipantOptions dds;
   eval::EvalConfig evaluation;
   int deadline_ms = 200;
+  // A tick unanswered this long goes out again (resend_tick), until the deadline.
+  int resend_ms = 50;
   std::string fallback = "idm";
   double max_accel_m_s2 = 2.6;
   double max_decel_m_s2 = 4.5;
@@ -47,6 +49,7 @@ struct LockstepCounts {
   std::uint64_t invalid = 0;     // commands refused (NaN, out of range, wrong tick)
   std::uint64_t duplicated = 0;  // a second command for the same AV and tick
   std::uint64_t stale_spat = 0;  // applied commands decided without the tick's SPaT
+  std::uint64_t resent = 0;      // ticks sent again, unanswered after resend_ms
 };
 
 // The AV controller of an episode run over DDS.
@@ -63,6 +66,7 @@ class DdsLockstep final : public sumo::AvController {
  private:
   void open_tick();
   void publish_signals();
+  void resend_tick();
   void publish_tick(const std::vector<sumo::LocalPerception>& avs, double now);
   void publish_maps();
   void report_fallback(std::size_t fell_back, std::size_t avs);
@@ -76,7 +80,13 @@ class DdsLockstep final : public sumo::AvController {
   bool lights_loaded_ = false;
   std::unique_ptr<control::Policy> fallback_;
   std::uint64_t tick_ = 0;
-  std::optional<std::uint64_t> signals_sent_;  // the tick whose signal states are out
+  // What went out for the open tick, kept for resend_tick().
+  struct SentTick {
+    std::optional<std::uint64_t> tick;
+    std::vector<eco_msgs::sim::SignalController> signals;
+    std::optional<eco_msgs::v2x::PerceptionFrame> perception;
+  };
+  SentTick sent_;
   // The tick published and not yet stepped, with the perceptions its commands answer.
   struct OpenTick {
     std::uint64_t tick;

@@ -31,15 +31,25 @@ SpatNode::SpatNode(const SpatConfig& config)
 // hop on the control loop's path that matters most (the policies wait for it).
 void SpatNode::broadcast(const eco_msgs::sim::SignalController& message) {
   std::lock_guard lock(mutex_);
+  auto& last = last_answer_[message.intersection_id()];
+  if (last && last->state == message) {
+    // The simulator sent its tick again (eco-simulator's resend_ms): the same SPaT once more,
+    // without a second pass through the impairments, whose random draws stay those of a run
+    // without the repeat.
+    if (last->spat) spat_.write(*last->spat);
+    return;
+  }
   spat::ControllerState state;
   if (const auto why = v2x::from_message(message, state)) {
     if (rejected_++ % 100 == 0)
       std::cerr << "eco-spat: refused a controller state: " << *why << "\n";
     return;
   }
+  last = Answer{message, std::nullopt};
   if (auto frame = channel_.pass(spat::encode_spat(state, message.tick(), message.time_s()),
                                  message.tick())) {
-    spat_.write(v2x::to_message(*frame));
+    last->spat = v2x::to_message(*frame);
+    spat_.write(*last->spat);
   }
 }
 

@@ -3,8 +3,10 @@
 // optional delay, loss and timing noise for robustness experiments.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <optional>
+#include <string>
 
 #include "dds/participant.hpp"
 #include "idl/simPubSubTypes.h"
@@ -35,6 +37,12 @@ class SpatNode {
   std::mutex mutex_;  // over channel_ and rejected_, should DDS deliver from two threads
   spat::ImpairedChannel channel_;
   long rejected_ = 0;
+  // Per intersection, the last signal state and the SPaT it gave (none: dropped or delayed).
+  struct Answer {
+    eco_msgs::sim::SignalController state;
+    std::optional<eco_msgs::v2x::Spat> spat;
+  };
+  std::map<std::string, std::optional<Answer>> last_answer_;
   dds::Participant participant_;
   dds::Writer<eco_msgs::v2x::Spat, eco_msgs::v2x::SpatPubSubType> spat_;
   // Last: its handler uses every member above, and it goes first when the node does.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The DDS deployment with real processes on loopback: eco-simulator, eco-spat and eco-policy.
 #   1. equivalence with the in-process evaluation,  2. a policy killed and restarted mid-episode,
-#   3. per-vehicle and pooled policies serving disjoint AVs,  4. SPaT killed mid-episode, then
+#   2b. a policy paused mid-episode (the tick sent again),  3. per-vehicle and pooled policies serving disjoint AVs,  4. SPaT killed mid-episode, then
 #   restarted,  5. a SUMO example network with
 #   several traffic lights,  6. bad input.
 set -euo pipefail
@@ -44,6 +44,33 @@ resumed_ms=$(grep "commands resumed" "$work/sim.log" | tail -1 | sed 's/.*wall_m
 [ -n "$resumed_ms" ] || fail "commands never resumed after the restart"
 echo "missed $missed, applied $applied; commands resumed $((resumed_ms - restart_ms)) ms after the restart"
 [ $((resumed_ms - restart_ms)) -lt 5000 ] || fail "the restarted policy took over too late"
+kill "${pids[@]}" 2>/dev/null || true; wait 2>/dev/null || true; pids=()
+
+echo "== 2b. a policy paused (SIGSTOP) mid-episode: the simulator sends the tick again until answered"
+# The late answer and the policy's answers to the repeats come in together: the simulator takes
+# the first and drops the repeats, so the episode is the in-process one.
+baseline="$(python3 -c "import csv, sys
+print(next(r['trajectory_digest'] for r in csv.DictReader(open(sys.argv[1])) if r['scenario_id'] == 'a0001-p20'))" "$work/in.csv")"
+start_spat spat2b
+start_policy policy2b
+policy_pid=$last_pid
+"$sim" --config "$src/configs/services/simulator.yaml" --evaluation "$short" --catalog "$catalog" \
+  --scenario a0001-p20 --domain "$domain" --out "$work/paused.csv" --method-label nominal \
+  --deadline-ms 60000 --realtime 20 >"$work/sim2b.log" 2>&1 &
+sim_pid=$!
+wait_for "$work/policy2b.log" "SPaT of intersection .* received" 60 || fail "the policy never got SPaT"
+sleep 2
+kill -STOP "$policy_pid"
+sleep 0.5
+kill -CONT "$policy_pid"
+wait "$sim_pid" || fail "the simulator did not finish the paused episode"
+resent=$(sed -n 's/.*ticks resent \([0-9]*\).*/\1/p' "$work/sim2b.log")
+echo "ticks resent $resent; missed $(column "$work/paused.csv" commands_missed), duplicated $(column "$work/paused.csv" commands_duplicated)"
+[ "${resent:-0}" -gt 0 ] || fail "no tick was sent again while the policy was paused"
+[ "$(column "$work/paused.csv" commands_missed)" -eq 0 ] || fail "a command was missed"
+[ "$(column "$work/paused.csv" commands_duplicated)" -eq 0 ] || fail "a repeated answer counted as a second command"
+[ "$(column "$work/paused.csv" commands_stale_spat)" -eq 0 ] || fail "a command was decided on stale SPaT"
+[ "$(column "$work/paused.csv" trajectory_digest)" = "$baseline" ] || fail "the paused episode differs from the in-process run"
 kill "${pids[@]}" 2>/dev/null || true; wait 2>/dev/null || true; pids=()
 
 echo "== 3. three on-board policies and one pooled policy serve disjoint AVs"
