@@ -9,9 +9,10 @@
      three topics of the lockstep tick (perception, command, signal_controller): BEST_EFFORT here.
      A reliable writer keeps books per sample and reader (a heartbeat on every sample, a timer
      that wakes its event thread, acknowledgements back), which on two cores cost about a fifth
-     of the deployment's steps/s; loopback with 4 MB socket buffers does not drop datagrams, and
-     a tick's sample is worth something only before the simulator's deadline anyway: one lost
-     all the same is a counted miss and its AVs fall back. SPaT stays RELIABLE and
+     of the deployment's steps/s. Loopback with 4 MB socket buffers does not drop datagrams, but
+     a reader that has not yet matched a new writer drops its samples (an episode's first tick):
+     the simulator sends a tick unanswered after resend_ms again, and the services answer a
+     repeat with their first answer (configs/services/simulator.yaml). SPaT stays RELIABLE and
      TRANSIENT_LOCAL: Fast DDS 2.9 gives a late-joining best-effort reader no history, and a
      policy that matched the SPaT service after the first tick's frame went out needs it.
      Keep the rest in step with udp.xml when a topic is added. -->
