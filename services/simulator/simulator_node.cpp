@@ -274,9 +274,13 @@ void DdsLockstep::before_step(double /*time_s*/) {
   opened_.reset();
   const double now = sumo::api().simulation.getTime();
   const auto commands = avs.empty() ? decltype(collect_commands(avs)){} : collect_commands(avs);
-  std::optional<std::map<std::string, spat::SpatFrame>> spat;  // for the nominal fallback only
+  // The tick's signals, joined into every AV's own perception: the safety layer (AvFleet)
+  // bounds the speed before a red stop line from it, whoever decided the command, as in process.
+  const auto spat = lights_.spat(tick_);
   std::size_t fell_back = 0;
   for (auto& a : avs) {
+    const auto frame = spat.find(a.intersection_id);
+    if (frame != spat.end()) control::join_spat(a.perception, frame->second, a.signal_group, now);
     const auto c = commands.find(a.vehicle_id);
     if (c != commands.end()) {
       ++counts_.applied;
@@ -288,16 +292,8 @@ void DdsLockstep::before_step(double /*time_s*/) {
     }
     ++counts_.missed;
     ++fell_back;
-    std::optional<double> accel;
-    if (fallback_) {
-      if (!spat) spat = lights_.spat(tick_);
-      const auto frame = spat->find(a.intersection_id);
-      if (frame != spat->end()) {
-        control::join_spat(a.perception, frame->second, a.signal_group, now);
-      }
-      accel = fallback_->acceleration(a.perception);
-    }
-    fleet_.apply(a.vehicle_id, a.perception, accel);
+    fleet_.apply(a.vehicle_id, a.perception,
+                 fallback_ ? fallback_->acceleration(a.perception) : std::nullopt);
   }
   report_fallback(fell_back, avs.size());
   ++tick_;

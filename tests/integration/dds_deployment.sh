@@ -18,6 +18,16 @@ echo "== 1. equivalence: --transport dds equals the in-process evaluation"
 python3 "$src/tests/integration/same_results.py" "$work/in.csv" "$work/dds.csv" 3 ||
   fail "in-process and DDS results differ"
 
+# A smoke-suite approach with full default episodes, whose AVs' safety layer holds them at red
+# stop lines: the simulator must join the tick's SPaT into their own perception as in process.
+"$svc/scenarios/eco-scenarios" generate --suite "$src/configs/scenarios/smoke.yaml" --out "$work/smoke" --quiet >/dev/null
+for transport in inprocess dds; do
+  "$svc/eval/eco-eval" --catalog "$work/smoke/catalog.csv" --method nominal --filter "approach_id=a0002" \
+    --transport "$transport" --out "$work/smoke-$transport.csv" --quiet --jobs 1 >/dev/null
+done
+python3 "$src/tests/integration/same_results.py" "$work/smoke-inprocess.csv" "$work/smoke-dds.csv" 2 ||
+  fail "in-process and DDS results differ on the smoke suite's a0002"
+
 echo "== 2. a policy killed with SIGKILL mid-episode, then restarted"
 start_spat spat
 start_policy policy
