@@ -3,9 +3,9 @@
      without multicast, add initial peers or use a Fast DDS Discovery Server.
      The per-topic QoS are the same as in the sibling profile (loopback.xml) but for the three
      topics of the lockstep tick, RELIABLE here: over a real network datagrams do get lost, and
-     a reliable writer resends one as soon as the reader reports the gap, often within the
-     simulator's deadline. Transports and discovery differ too. Keep them in step when a topic
-     is added. -->
+     a reliable writer resends one once the reader reports the gap, where a best-effort one
+     leaves it to the simulator's resend_ms. Transports and discovery differ too. Keep them in
+     step when a topic is added. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>

@@ -22,6 +22,17 @@
 
 namespace eco::dds {
 
+// Takes every sample the reader holds, handing each valid one to `use`.
+template <typename T, typename Use>
+void take_each(eprosima::fastdds::dds::DataReader* reader, Use use) {
+  T sample;
+  eprosima::fastdds::dds::SampleInfo info;
+  while (reader->take_next_sample(&sample, &info) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) use(sample);
+  }
+}
+
 template <typename T>
 class ArrivalQueue final : public eprosima::fastdds::dds::DataReaderListener {
  public:
@@ -35,12 +46,7 @@ class ArrivalQueue final : public eprosima::fastdds::dds::DataReaderListener {
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     std::vector<T> arrived;
-    T sample;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) arrived.push_back(sample);
-    }
+    take_each<T>(reader, [&](const T& sample) { arrived.push_back(sample); });
     push(std::move(arrived));
   }
 
@@ -84,12 +90,7 @@ class SampleHandler final : public eprosima::fastdds::dds::DataReaderListener {
   explicit SampleHandler(std::function<void(const T&)> handle) : handle_(std::move(handle)) {}
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
-    T sample;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) handle_(sample);
-    }
+    take_each<T>(reader, handle_);
   }
 
  private:

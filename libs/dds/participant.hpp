@@ -102,12 +102,7 @@ class Reader {
     if (arrivals_) return arrivals_->take();
     std::vector<T> out;
     if (listener_) return out;  // a handler has them
-    T sample;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader_->take_next_sample(&sample, &info) ==
-           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) out.push_back(sample);
-    }
+    take_each<T>(reader_, [&](const T& sample) { out.push_back(sample); });
     return out;
   }
   // Blocks until a sample is unread or the timeout passes; true when one is.

@@ -116,12 +116,12 @@ void DdsLockstep::publish_maps() {
 
 // The signal states of the coming tick, from which eco-spat computes its SPaT.
 void DdsLockstep::publish_signals() {
-  if (sent_.tick == tick_) return;
+  if (open_ && open_->tick == tick_) return;
   const double now = sumo::api().simulation.getTime();
-  sent_ = SentTick{tick_, {}, std::nullopt};
+  open_ = OpenTick{tick_, {}, std::nullopt, std::nullopt};
   for (const auto& [id, state] : lights_.states()) {
-    sent_.signals.push_back(v2x::to_message(state, tick_, now));
-    signals_.write(sent_.signals.back());
+    open_->signals.push_back(v2x::to_message(state, tick_, now));
+    signals_.write(open_->signals.back());
   }
 }
 
@@ -129,8 +129,8 @@ void DdsLockstep::publish_signals() {
 // effort on loopback) or had not yet matched this simulator when they went out (an episode's
 // first tick). eco-spat and the policies answer a repeat with what they answered before.
 void DdsLockstep::resend_tick() {
-  for (const auto& s : sent_.signals) signals_.write(s);
-  if (sent_.perception) perception_.write(*sent_.perception);
+  for (const auto& s : open_->signals) signals_.write(s);
+  if (open_->perception) perception_.write(*open_->perception);
   ++counts_.resent;
 }
 
@@ -149,8 +149,8 @@ void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, do
   const auto& vehicle = sumo::api().vehicle;
   publish_signals();
   if (!avs.empty()) {
-    sent_.perception = v2x::to_message(avs, {kSimulationId, episode_id_, tick_, now});
-    perception_.write(*sent_.perception);
+    open_->perception = v2x::to_message(avs, {kSimulationId, episode_id_, tick_, now});
+    perception_.write(*open_->perception);
   }
   // Gathering every vehicle's state costs SUMO a lookup per vehicle and value, and the topic is
   // volatile: without a reader (an evaluation through the deployment has no monitor) there is no
@@ -261,7 +261,7 @@ void DdsLockstep::open_tick() {
   std::vector<sumo::LocalPerception> avs;
   for (const auto& id : fleet_.controllable()) avs.push_back(sumo::perceive(id));
   publish_tick(avs, sumo::api().simulation.getTime());
-  opened_ = OpenTick{tick_, std::move(avs)};
+  open_->avs = std::move(avs);
 }
 
 // SUMO's state after a step is the next tick's: the tick goes out now, and the policies decide
@@ -269,9 +269,8 @@ void DdsLockstep::open_tick() {
 void DdsLockstep::prepare_next_step(double /*time_s*/) { open_tick(); }
 
 void DdsLockstep::before_step(double /*time_s*/) {
-  if (!opened_ || opened_->tick != tick_) open_tick();  // the first tick of the episode
-  std::vector<sumo::LocalPerception> avs = std::move(opened_->avs);
-  opened_.reset();
+  if (!open_ || open_->tick != tick_ || !open_->avs) open_tick();  // the episode's first tick
+  std::vector<sumo::LocalPerception>& avs = *open_->avs;
   const double now = sumo::api().simulation.getTime();
   const auto commands = avs.empty() ? decltype(collect_commands(avs)){} : collect_commands(avs);
   // The tick's signals, joined into every AV's own perception: the safety layer (AvFleet)

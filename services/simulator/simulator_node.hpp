@@ -80,19 +80,15 @@ class DdsLockstep final : public sumo::AvController {
   bool lights_loaded_ = false;
   std::unique_ptr<control::Policy> fallback_;
   std::uint64_t tick_ = 0;
-  // What went out for the open tick, kept for resend_tick().
-  struct SentTick {
-    std::optional<std::uint64_t> tick;
-    std::vector<eco_msgs::sim::SignalController> signals;
-    std::optional<eco_msgs::v2x::PerceptionFrame> perception;
-  };
-  SentTick sent_;
-  // The tick published and not yet stepped, with the perceptions its commands answer.
+  // The tick published and not yet stepped: what went out (for resend_tick()) and the
+  // perceptions its commands answer (none yet between its signal states and its perception).
   struct OpenTick {
     std::uint64_t tick;
-    std::vector<sumo::LocalPerception> avs;
+    std::vector<eco_msgs::sim::SignalController> signals;
+    std::optional<eco_msgs::v2x::PerceptionFrame> perception;
+    std::optional<std::vector<sumo::LocalPerception>> avs;
   };
-  std::optional<OpenTick> opened_;
+  std::optional<OpenTick> open_;
   // The peers of the lockstep, logged when they come and go.
   dds::PeerWatch policies_{"eco-simulator", "the policy service"};
   dds::PeerWatch spat_service_{"eco-simulator", "the SPaT service"};

@@ -31,12 +31,12 @@ SpatNode::SpatNode(const SpatConfig& config)
 // hop on the control loop's path that matters most (the policies wait for it).
 void SpatNode::broadcast(const eco_msgs::sim::SignalController& message) {
   std::lock_guard lock(mutex_);
-  auto& last = last_answer_[message.intersection_id()];
-  if (last && last->state == message) {
+  const auto last = last_answer_.find(message.intersection_id());
+  if (last != last_answer_.end() && last->second.state == message) {
     // The simulator sent its tick again (eco-simulator's resend_ms): the same SPaT once more,
     // without a second pass through the impairments, whose random draws stay those of a run
     // without the repeat.
-    if (last->spat) spat_.write(*last->spat);
+    if (last->second.spat) spat_.write(*last->second.spat);
     return;
   }
   spat::ControllerState state;
@@ -45,11 +45,11 @@ void SpatNode::broadcast(const eco_msgs::sim::SignalController& message) {
       std::cerr << "eco-spat: refused a controller state: " << *why << "\n";
     return;
   }
-  last = Answer{message, std::nullopt};
+  Answer& answer = last_answer_[message.intersection_id()] = Answer{message, std::nullopt};
   if (auto frame = channel_.pass(spat::encode_spat(state, message.tick(), message.time_s()),
                                  message.tick())) {
-    last->spat = v2x::to_message(*frame);
-    spat_.write(*last->spat);
+    answer.spat = v2x::to_message(*frame);
+    spat_.write(*answer.spat);
   }
 }
 

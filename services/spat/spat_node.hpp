@@ -42,7 +42,7 @@ class SpatNode {
     eco_msgs::sim::SignalController state;
     std::optional<eco_msgs::v2x::Spat> spat;
   };
-  std::map<std::string, std::optional<Answer>> last_answer_;
+  std::map<std::string, Answer> last_answer_;
   dds::Participant participant_;
   dds::Writer<eco_msgs::v2x::Spat, eco_msgs::v2x::SpatPubSubType> spat_;
   // Last: its handler uses every member above, and it goes first when the node does.
