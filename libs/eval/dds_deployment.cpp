@@ -72,12 +72,14 @@ DdsDeployment::~DdsDeployment() {
 }
 
 std::filesystem::path DdsDeployment::executable(const std::string& name) const {
-  // The build tree keeps services/<name without eco->/<name>; an installation keeps them together.
-  const auto in_build = options_.services_dir / name.substr(4) / name;
-  if (std::filesystem::exists(in_build)) return in_build;
+  // An installation keeps the programs together; the build tree keeps services/<name without
+  // eco->/<name>.
   const auto side_by_side = options_.services_dir / name;
   if (std::filesystem::exists(side_by_side)) return side_by_side;
-  throw std::runtime_error("cannot find " + name + " near " + options_.services_dir.string());
+  const auto in_build = options_.services_dir.parent_path() / name.substr(4) / name;
+  if (std::filesystem::exists(in_build)) return in_build;
+  throw std::runtime_error("cannot find " + name + " in " + options_.services_dir.string() +
+                           " or " + in_build.parent_path().string());
 }
 
 std::string DdsDeployment::run(const scenario::ScenarioEntry& entry, int seed) {

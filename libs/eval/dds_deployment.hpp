@@ -11,9 +11,11 @@
 namespace eco::eval {
 
 struct DdsDeploymentOptions {
-  std::filesystem::path services_dir;  // holds spat/eco-spat etc. (build tree) or eco-spat
-  std::filesystem::path configs_dir;   // configs/ of the repository
-  std::filesystem::path eval_config;   // timing, fleet and nominal parameters
+  // The folder of the calling program (eco-eval): the services sit beside it where installed
+  // (bin/eco-spat), or in sibling folders in the build tree (services/spat/eco-spat).
+  std::filesystem::path services_dir;
+  std::filesystem::path configs_dir;  // configs/ of the repository
+  std::filesystem::path eval_config;  // timing, fleet and nominal parameters
   std::filesystem::path catalog;
   std::string method;                 // nominal | idm | mrtl | mtl
   std::filesystem::path policy_file;  // the learned methods' policy

@@ -92,7 +92,7 @@ void run_through_services(const Options& o,
                           const std::vector<eco::eval::Task>& tasks,
                           const std::function<void(const eco::eval::TaskOutcome&)>& on_done) {
   eco::eval::DdsDeploymentOptions d;
-  d.services_dir = eco::self_executable().parent_path().parent_path();
+  d.services_dir = eco::self_executable().parent_path();
   d.configs_dir = std::filesystem::path(ECO_DEFAULT_EVAL_CONFIG).parent_path().parent_path();
   d.eval_config = std::filesystem::absolute(o.config);
   d.catalog = std::filesystem::absolute(o.catalog);

@@ -260,7 +260,16 @@ void DdsLockstep::open_tick() {
   spat_service_.update(signals_.matched());
   std::vector<sumo::LocalPerception> avs;
   for (const auto& id : fleet_.controllable()) avs.push_back(sumo::perceive(id));
-  publish_tick(avs, sumo::api().simulation.getTime());
+  const double now = sumo::api().simulation.getTime();
+  publish_tick(avs, now);
+  // The tick's signals, joined into every AV's own perception while the policies decide: the
+  // safety layer (AvFleet) bounds the speed before a red stop line from it, whoever decided the
+  // command, as in process.
+  const auto spat = lights_.spat(tick_);
+  for (auto& a : avs) {
+    const auto frame = spat.find(a.intersection_id);
+    if (frame != spat.end()) control::join_spat(a.perception, frame->second, a.signal_group, now);
+  }
   open_->avs = std::move(avs);
 }
 
@@ -271,15 +280,9 @@ void DdsLockstep::prepare_next_step(double /*time_s*/) { open_tick(); }
 void DdsLockstep::before_step(double /*time_s*/) {
   if (!open_ || open_->tick != tick_ || !open_->avs) open_tick();  // the episode's first tick
   std::vector<sumo::LocalPerception>& avs = *open_->avs;
-  const double now = sumo::api().simulation.getTime();
   const auto commands = avs.empty() ? decltype(collect_commands(avs)){} : collect_commands(avs);
-  // The tick's signals, joined into every AV's own perception: the safety layer (AvFleet)
-  // bounds the speed before a red stop line from it, whoever decided the command, as in process.
-  const auto spat = lights_.spat(tick_);
   std::size_t fell_back = 0;
   for (auto& a : avs) {
-    const auto frame = spat.find(a.intersection_id);
-    if (frame != spat.end()) control::join_spat(a.perception, frame->second, a.signal_group, now);
     const auto c = commands.find(a.vehicle_id);
     if (c != commands.end()) {
       ++counts_.applied;
@@ -298,6 +301,7 @@ void DdsLockstep::before_step(double /*time_s*/) {
   ++tick_;
   if (config_.realtime_factor > 0.0) {
     static const auto start = std::chrono::steady_clock::now();
+    const double now = sumo::api().simulation.getTime();
     const auto due = start + std::chrono::duration<double>(now / config_.realtime_factor);
     std::this_thread::sleep_until(due);
   }
