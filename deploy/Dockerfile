@@ -1,7 +1,6 @@
 # syntax=docker/dockerfile:1
 # The image of the eco-driving services (deploy/compose.yaml runs four containers of it).
-# UNTESTED: written on a machine without a container engine; the compose file was only checked
-# against the compose specification and by eco-launch, which reads the same file.
+# Built and checked by tests/container/image_test.sh (with Podman; README, Deployment).
 #
 # Build from the repository root. The NeuralMOVES data sits beside the checkout
 # (../shared/data/neuralmoves), outside the build context, so it comes in through a named build

@@ -103,7 +103,9 @@ services:
   # `docker compose run simulator eco-simulator --config ... --OPTION VALUE`.
   simulator:
     <<: *service
-    command: [eco-simulator, --config, configs/services/simulator.yaml,
+    # --monitors 1: the first tick waits for the emission monitor's readers, or a run flat out
+    # would be hundreds of simulated seconds along before the monitor heard of it.
+    command: [eco-simulator, --config, configs/services/simulator.yaml, --monitors, "1",
               --health-file, /run/eco/simulator.health]
     depends_on:
       emission-monitor: {condition: service_healthy}
@@ -114,7 +116,7 @@ services:
       test: ["CMD-SHELL", "test -n \"$$(find /run/eco/simulator.health -newermt '-3 seconds' 2>/dev/null)\""]
     restart: on-failure
     x-native:
-      command: [eco-simulator, --config, configs/services/simulator.yaml,
+      command: [eco-simulator, --config, configs/services/simulator.yaml, --monitors, "1",
                 --health-file, out/run/simulator.health]
       healthcheck:
         test: ["CMD-SHELL", "test -n \"$$(find out/run/simulator.health -newermt '-3 seconds' 2>/dev/null)\""]

@@ -9,7 +9,7 @@ resend_ms: 50           # a tick unanswered this long is published again (a lost
 fallback: idm           # idm | nominal: what drives an AV whose command is late, missing or invalid
 max_accel_m_s2: 2.6     # commands outside [-max_decel, max_accel] are invalid
 max_decel_m_s2: 4.5
-wait_for_policy_s: 10   # at start, wait this long for a policy to subscribe (0: do not wait)
+wait_for_policy_s: 10   # at start, wait this long for the policies and monitors to subscribe (0: none)
 realtime_factor: 0      # pace to this many times real time for watching (0: as fast as possible)
 scenario:               # what runs when the command line names no scenario: the README's demo
   catalog: ../../out/scenarios/smoke/catalog.csv

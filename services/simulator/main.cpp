@@ -31,6 +31,7 @@ struct Request {
   std::string av_type;
   int domain = -1;
   int policies = 1;
+  int monitors = 0;
   int deadline_ms = -1;
   int seed = 0;
   double realtime = -1.0;  // from the config unless given
@@ -71,6 +72,7 @@ int run(const Request& r) {
   if (r.domain >= 0) config.dds.domain = r.domain;
   if (!r.av_type.empty()) config.av_type = r.av_type;
   config.expected_policies = r.policies;
+  config.expected_monitors = r.monitors;
   if (r.deadline_ms > 0) config.deadline_ms = r.deadline_ms;
   if (!r.evaluation.empty()) config.evaluation = eco::eval::load_eval_config(r.evaluation);
   if (r.realtime >= 0.0) config.realtime_factor = r.realtime;
@@ -93,7 +95,7 @@ int run(const Request& r) {
       entry.scenario_id + "-s" + std::to_string(r.seed) + "-" +
       std::to_string(std::chrono::system_clock::now().time_since_epoch().count());
   eco::simulator::DdsLockstep lockstep(config, participant, episode_id);
-  lockstep.wait_for_policy();
+  lockstep.wait_for_peers();
 
   auto emissions = eco::emissions::FleetEmissions::from_config(config.evaluation.fleet_config);
   eco::sumo::EpisodeRunner runner(simulation, emissions);
@@ -175,6 +177,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 232));
   app.add_option("--policies", r.policies,
                  "Policy processes to wait for (up to wait_for_policy_s) before the first tick")
+      ->check(CLI::Range(0, 10000));
+  app.add_option("--monitors", r.monitors,
+                 "Emission monitors to wait for (up to wait_for_policy_s) before the first tick")
       ->check(CLI::Range(0, 10000));
   app.add_option("--deadline-ms", r.deadline_ms, "How long a tick waits for its commands")
       ->check(CLI::Range(1, 600000));

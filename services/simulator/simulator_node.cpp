@@ -64,15 +64,19 @@ DdsLockstep::DdsLockstep(const SimulatorConfig& config, dds::Participant& partic
   }
 }
 
-void DdsLockstep::wait_for_policy() {
+void DdsLockstep::wait_for_peers() {
   const auto until =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(config_.wait_for_policy_s);
   // Every endpoint of the first tick must be matched, or its volatile samples are lost: the
-  // policies' readers of perception and writers of commands, and a SPaT service.
+  // policies' readers of perception and writers of commands, a SPaT service, and the monitors'
+  // readers of vehicle states and clock (a monitor started beside the simulator would otherwise
+  // miss the first ticks: run flat out, hundreds of simulated seconds).
   const auto expected = static_cast<std::size_t>(std::max(config_.expected_policies, 0));
+  const auto monitors = static_cast<std::size_t>(std::max(config_.expected_monitors, 0));
   const auto ready = [&] {
     return commands_.matched() >= expected && perception_.matched() >= expected &&
-           signals_.matched() >= (expected > 0 ? 1u : 0u);
+           signals_.matched() >= (expected > 0 ? 1u : 0u) && states_.matched() >= monitors &&
+           clock_.matched() >= monitors;
   };
   while (!ready() && std::chrono::steady_clock::now() < until) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -81,9 +85,10 @@ void DdsLockstep::wait_for_policy() {
     // Discovery (with DDS Security, authentication too) is slower than wait_for_policy_s: the
     // first ticks' samples may miss the unmatched endpoints.
     std::cerr << "eco-simulator: starting after " << config_.wait_for_policy_s
-              << " s without every policy endpoint matched (commands " << commands_.matched()
+              << " s without every peer's endpoint matched (commands " << commands_.matched()
               << ", perception " << perception_.matched() << " of " << expected << "; SPaT service "
-              << signals_.matched() << ")\n";
+              << signals_.matched() << "; vehicle states " << states_.matched() << ", clock "
+              << clock_.matched() << " of " << monitors << ")\n";
   }
 }
 

@@ -36,6 +36,7 @@ struct SimulatorConfig {
   double realtime_factor = 0.0;  // 0: as fast as possible
   std::string av_type = "av";    // vehicles of this SUMO type are the AVs
   int expected_policies = 1;     // policy processes to wait for before the first tick
+  int expected_monitors = 0;     // emission monitors to wait for before the first tick
   // The scenario run when the command line names none.
   std::filesystem::path default_catalog;
   std::string default_scenario;
@@ -61,7 +62,7 @@ class DdsLockstep final : public sumo::AvController {
   void prepare_next_step(double time_s) override;
   long limited_commands() const override { return fleet_.limited_commands(); }
   const LockstepCounts& counts() const { return counts_; }
-  void wait_for_policy();
+  void wait_for_peers();
 
  private:
   void open_tick();

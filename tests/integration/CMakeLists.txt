@@ -54,6 +54,11 @@ set_tests_properties(training PROPERTIES LABELS integration TIMEOUT 300
 add_test(NAME chaos COMMAND ${CMAKE_CURRENT_LIST_DIR}/chaos.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(chaos PROPERTIES LABELS integration TIMEOUT 600 ENVIRONMENT "${services_environment}")
 
+add_test(NAME monitor_from_start COMMAND ${CMAKE_CURRENT_LIST_DIR}/monitor_from_start.sh
+                                         ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(monitor_from_start PROPERTIES LABELS integration TIMEOUT 120
+                                                   ENVIRONMENT "${services_environment}")
+
 add_test(NAME cli_end_to_end COMMAND ${CMAKE_CURRENT_LIST_DIR}/cli_end_to_end.sh ${CMAKE_BINARY_DIR}
                                      ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_end_to_end PROPERTIES LABELS integration TIMEOUT 600

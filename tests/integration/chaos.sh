@@ -10,7 +10,7 @@
 set -euo pipefail
 bin="$1"
 src="$(cd "$2" && pwd)"
-domain=$((45 + $$ % 35))   # its own range of DDS domains (tests/CMakeLists.txt)
+domain=$((45 + $$ % 25))   # its own range of DDS domains (tests/CMakeLists.txt)
 # shellcheck source=services_lib.sh
 source "$src/tests/integration/services_lib.sh"
 db="$work/monitor.sqlite"
