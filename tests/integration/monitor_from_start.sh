@@ -4,8 +4,8 @@
 # its first tick waits for the monitor's readers of vehicle states and clock, so the monitor
 # observes the episode from its first tick and records it as observed from the start. (Without
 # the wait, the first ticks' volatile samples go out before discovery has matched the monitor:
-# in a container run of the compose file the monitor first heard of the episode 500 simulated
-# seconds in.)
+# in a container run of the compose file the monitor first heard of the episode at tick 867 of
+# 2,050.)
 set -euo pipefail
 bin="$1"
 src="$(cd "$2" && pwd)"
