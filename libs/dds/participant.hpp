@@ -67,6 +67,16 @@ class Writer {
   Writer& operator=(const Writer&) = delete;
 
   bool write(const T& sample) { return writer_->write(const_cast<T*>(&sample)); }
+  // Blocks until every matched reliable reader has acknowledged what was written (at once for a
+  // best-effort writer), or the timeout passes; true when they have. A process about to exit
+  // calls it: its writer's repairs of lost samples end with it.
+  bool wait_acknowledged(std::chrono::nanoseconds timeout) {
+    const auto s = std::chrono::duration_cast<std::chrono::seconds>(timeout);
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout - s);
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+               static_cast<std::int32_t>(s.count()), static_cast<std::uint32_t>(ns.count()))) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
   std::size_t matched() const {
     eprosima::fastdds::dds::PublicationMatchedStatus status;
     writer_->get_publication_matched_status(status);

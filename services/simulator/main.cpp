@@ -107,8 +107,13 @@ int run(const Request& r) {
   spec.timing = timing;
   spec.emergency_decel_m_s2 = config.evaluation.emergency_decel_m_s2;
   spec.av_type = config.av_type;
-  const auto announce = [&](eco_msgs::sim::EpisodeEventKind kind, const std::string& detail) {
+  const auto announce = [&](eco_msgs::sim::EpisodeEventKind kind, const std::string& detail,
+                            const std::optional<eco::simulator::DdsLockstep::ClockTick>& last) {
     eco_msgs::sim::EpisodeEvent e;
+    if (last) {
+      e.tick(last->tick);
+      e.time_s(last->time_s);
+    }
     e.episode_id(episode_id);
     e.kind(kind);
     e.scenario_id(entry.scenario_id);
@@ -118,7 +123,7 @@ int run(const Request& r) {
     e.detail(detail);
     events.write(e);
   };
-  announce(eco_msgs::sim::EPISODE_STARTED, "");
+  announce(eco_msgs::sim::EPISODE_STARTED, "", std::nullopt);
   spec.on_step = [&] {
     health.beat("running");
     return !eco::service::stop_requested();
@@ -127,7 +132,15 @@ int run(const Request& r) {
   const auto& counts = lockstep.counts();
   const bool stopped = eco::service::stop_requested();
   announce(stopped ? eco_msgs::sim::EPISODE_ABORTED : eco_msgs::sim::EPISODE_FINISHED,
-           stopped ? "stopped by signal" : "");
+           stopped ? "stopped by signal" : "", lockstep.last_clock());
+  // The monitors hear the episode's last ticks and its end before this process, which repairs
+  // their lost samples, is gone.
+  constexpr std::chrono::milliseconds kDeliveryTimeout{2000};
+  if (!lockstep.wait_delivered(kDeliveryTimeout) || !events.wait_acknowledged(kDeliveryTimeout)) {
+    std::cerr
+        << "eco-simulator: the monitors had not acknowledged the episode's last samples after "
+        << kDeliveryTimeout.count() << " ms\n";
+  }
   std::cout << "episode " << episode_id << ": " << result.steps << " steps, commands applied "
             << counts.applied << ", missed " << counts.missed << ", invalid " << counts.invalid
             << ", duplicated " << counts.duplicated << ", stale SPaT " << counts.stale_spat

@@ -92,6 +92,13 @@ void DdsLockstep::wait_for_peers() {
   }
 }
 
+bool DdsLockstep::wait_delivered(std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  const bool states = states_.wait_acknowledged(timeout);
+  const auto left = std::max(until - std::chrono::steady_clock::now(), std::chrono::nanoseconds(0));
+  return clock_.wait_acknowledged(left) && states;
+}
+
 // MAP: every signal-controlled lane with its length, speed limit and signal groups, once per
 // episode (transient-local, so a late joiner still gets it).
 void DdsLockstep::publish_maps() {
@@ -189,6 +196,7 @@ void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, do
   clock.commands_missed(counts_.missed);
   clock.commands_stale_spat(counts_.stale_spat);
   clock_.write(clock);
+  last_clock_ = ClockTick{tick_, now};
 }
 
 std::map<std::string, eco_msgs::control::ActuationCommand> DdsLockstep::collect_commands(

@@ -4,6 +4,7 @@
 // then the clock; it waits for that tick's commands until the deadline, applies them, and steps. An
 // AV whose command is late, missing or invalid falls back to the configured controller and the miss
 // is counted: the simulator never waits on a dead service.
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -62,7 +63,17 @@ class DdsLockstep final : public sumo::AvController {
   void prepare_next_step(double time_s) override;
   long limited_commands() const override { return fleet_.limited_commands(); }
   const LockstepCounts& counts() const { return counts_; }
+  // The last tick whose clock went out (the end event names it, so that a monitor knows when it
+  // has heard the whole episode); none before the first.
+  struct ClockTick {
+    std::uint64_t tick = 0;
+    double time_s = 0.0;
+  };
+  const std::optional<ClockTick>& last_clock() const { return last_clock_; }
   void wait_for_peers();
+  // At the episode's end: until the monitors have acknowledged every vehicle state and clock, or
+  // the timeout passes (false then).
+  bool wait_delivered(std::chrono::milliseconds timeout);
 
  private:
   void open_tick();
@@ -90,6 +101,7 @@ class DdsLockstep final : public sumo::AvController {
     std::optional<std::vector<sumo::LocalPerception>> avs;
   };
   std::optional<OpenTick> open_;
+  std::optional<ClockTick> last_clock_;
   // The peers of the lockstep, logged when they come and go.
   dds::PeerWatch policies_{"eco-simulator", "the policy service"};
   dds::PeerWatch spat_service_{"eco-simulator", "the SPaT service"};

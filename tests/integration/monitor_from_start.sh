@@ -27,7 +27,7 @@ episode() {  # -> status, observed_from_start and first_tick of the monitor's on
   python3 - "$db" <<'PY'
 import sqlite3, sys
 db = sqlite3.connect(f"file:{sys.argv[1]}?mode=ro", uri=True)
-rows = db.execute("SELECT status, observed_from_start, first_tick FROM episodes").fetchall()
+rows = db.execute("SELECT status, observed_from_start, first_tick, last_tick FROM episodes").fetchall()
 print(*(rows[0] if len(rows) == 1 else (f"{len(rows)} episodes",)))
 PY
 }
@@ -35,8 +35,13 @@ for _ in $(seq 100); do   # the monitor writes the episode's end within a second
   [ -f "$db" ] && [ "$(episode 2>/dev/null | cut -d' ' -f1)" = finished ] && break
   sleep 0.1
 done
-read -r status from_start first_tick <<< "$(episode)"
+read -r status from_start first_tick last_tick <<< "$(episode)"
+# The episode's clocks: one per step of the horizon (tests/integration/data/short.yaml), ticks from 0.
+final_tick=$(python3 -c 'import sys, yaml; e = yaml.safe_load(open(sys.argv[1]))["episode"]
+print(round(e["horizon_s"] / e["step_s"]) - 1)' "$short")
 [ "$status" = finished ] || fail "the monitor's episode is '$status', not finished"
 [ "$from_start" = 1 ] || fail "the monitor first heard of the episode at tick $first_tick"
 [ "$first_tick" = 0 ] || fail "the monitor's episode starts at tick $first_tick"
-echo "monitor from start: episode finished, observed from tick 0"
+# The end event names the last tick, so the monitor closes the episode only once it has it.
+[ "$last_tick" = "$final_tick" ] || fail "the monitor's episode ends at tick $last_tick, not $final_tick"
+echo "monitor from start: episode finished, observed from tick 0 to $final_tick"
