@@ -149,6 +149,9 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
+      <!-- A heartbeat every 100 ms (Fast DDS's default: 3 s): a reader acknowledges within it,
+           so the simulator's wait for its monitors at an episode's end is short. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <!-- eco/v2x/vehicle_state: the emission monitor integrates every tick; a deep history lets it
          catch up when the simulator runs flat out -->
@@ -252,6 +255,9 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
       </qos>
+      <!-- A heartbeat every 100 ms (Fast DDS's default: 3 s): a reader acknowledges within it,
+           so the simulator's wait for its monitors at an episode's end is short. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <!-- eco/sim/clock: closes each tick -->
     <data_reader profile_name="eco/sim/clock">
@@ -320,6 +326,9 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
+      <!-- A heartbeat every 100 ms (Fast DDS's default: 3 s): a reader acknowledges within it,
+           so the simulator's wait for its monitors at an episode's end is short. -->
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
     <!-- eco/sim/episode: a restarted service learns the running episode -->
     <data_reader profile_name="eco/sim/episode">
