@@ -2,10 +2,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <iostream>
 #include <limits>
 #include <string>
+#include <thread>
 
 #include "control/nominal_config.hpp"
 #include "dds/topics.hpp"
@@ -72,17 +74,28 @@ PolicyNode::PolicyNode(const PolicyConfig& config, VehicleFilter filter)
     : config_(config),
       filter_(std::move(filter)),
       policy_(make_policy(config)),
+      instance_(instance_name()),
       participant_(config.dds),
-      perception_(participant_, dds::topics::kPerception, dds::Delivery::on_arrival),
-      spat_(participant_, dds::topics::kSpat, dds::Delivery::on_arrival),
       commands_(participant_, dds::topics::kCommand),
-      instance_(instance_name()) {
+      spat_(participant_, dds::topics::kSpat,
+            std::function<void(const eco_msgs::v2x::Spat&)>(
+                [this](const eco_msgs::v2x::Spat& m) { on_spat(m); })),
+      perception_(participant_, dds::topics::kPerception,
+                  std::function<void(const eco_msgs::v2x::PerceptionFrame&)>(
+                      [this](const eco_msgs::v2x::PerceptionFrame& f) { on_perception(f); })) {
   if (!config_.follow_run.empty()) weights_.emplace(participant_, dds::topics::kPolicyWeights);
+}
+
+PolicyNode::~PolicyNode() {
+  // A handler running now finishes first (it holds the mutex); any later one returns at once.
+  std::lock_guard lock(mutex_);
+  stopping_ = true;
 }
 
 void PolicyNode::absorb_weights() {
   if (!weights_) return;
   for (const auto& w : weights_->take()) {
+    // Only this thread replaces policy_, so it may read it unlocked.
     if (w.run_id() != config_.follow_run || w.version() <= policy_->version()) continue;
     const std::string name = "version " + std::to_string(w.version()) + " of run " + w.run_id();
     try {
@@ -90,8 +103,13 @@ void PolicyNode::absorb_weights() {
       const learn::PolicyBundle bundle = learn::decode_policy(
           std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), name);
       if (bundle.kind != config_.method) throw std::runtime_error("a " + bundle.kind + " policy");
-      policy_ = std::make_unique<rl::LearnedPolicy>(rl::Actor::from_bundle(bundle, config_.nominal),
-                                                    w.version());
+      auto next = std::make_unique<rl::LearnedPolicy>(
+          rl::Actor::from_bundle(bundle, config_.nominal), w.version());
+      {
+        // Ticks are answered under the mutex: the new weights take over between two of them.
+        std::lock_guard lock(mutex_);
+        policy_ = std::move(next);
+      }
       std::cerr << "eco-policy: now driving with " << name << "\n";
     } catch (const std::exception& e) {
       // The last good policy keeps driving.
@@ -100,26 +118,41 @@ void PolicyNode::absorb_weights() {
   }
 }
 
-void PolicyNode::absorb_spat() {
-  for (const auto& m : spat_.take()) {
-    spat::SpatFrame frame;
-    if (const auto why = v2x::from_message(m, frame)) {
-      if (rejected_++ % 100 == 0) std::cerr << "eco-policy: refused SPaT: " << *why << "\n";
-      continue;
-    }
-    auto& held = recent_spat_[frame.intersection_id];
-    held[frame.tick] = std::move(frame);
-    while (held.size() > 16) held.erase(held.begin());
+void PolicyNode::on_spat(const eco_msgs::v2x::Spat& message) {
+  std::lock_guard lock(mutex_);
+  if (stopping_) return;
+  spat::SpatFrame frame;
+  if (const auto why = v2x::from_message(message, frame)) {
+    if (rejected_++ % 100 == 0) std::cerr << "eco-policy: refused SPaT: " << *why << "\n";
+    return;
+  }
+  auto& held = recent_spat_[frame.intersection_id];
+  held[frame.tick] = std::move(frame);
+  while (held.size() > 16) held.erase(held.begin());
+  if (pending_ && spat_complete(*pending_)) {
+    answer(*pending_);
+    pending_.reset();
   }
 }
 
-void PolicyNode::serve_tick(const eco_msgs::v2x::PerceptionFrame& frame) {
+void PolicyNode::on_perception(const eco_msgs::v2x::PerceptionFrame& frame) {
+  std::lock_guard lock(mutex_);
+  if (stopping_) return;
   const std::uint64_t tick = frame.tick();
-  if (frame.episode_id() == episode_id_ && last_answer_ && last_answer_->tick() == tick) {
+  if (frame.episode_id() == episode_id_) {
     // The simulator sent the tick again: the answer may have been lost. The same answer: a tick
-    // is decided once.
-    commands_.write(*last_answer_);
-    return;
+    // is decided once (and one still waiting for its SPaT will be answered when it comes).
+    if (last_answer_ && last_answer_->tick() == tick) {
+      commands_.write(*last_answer_);
+      return;
+    }
+    if (pending_ && pending_->tick == tick) return;
+  }
+  if (pending_) {
+    // The simulator has moved on from the tick still waiting for SPaT: answer it with what is
+    // held, as its deadline would have.
+    answer(*pending_);
+    pending_.reset();
   }
   if (frame.episode_id() != episode_id_) {
     // A new episode: the SPaT held belongs to the old one, except frames of this episode's
@@ -131,7 +164,9 @@ void PolicyNode::serve_tick(const eco_msgs::v2x::PerceptionFrame& frame) {
       std::erase_if(frames, [&](const auto& f) { return f.first > tick; });
     }
   }
-  std::vector<sumo::LocalPerception> served;
+  PendingTick next;
+  next.tick = tick;
+  next.time_s = frame.time_s();
   for (const auto& m : frame.perceptions()) {
     if (!filter_.serves(m.vehicle_id())) continue;
     sumo::LocalPerception p;
@@ -139,46 +174,49 @@ void PolicyNode::serve_tick(const eco_msgs::v2x::PerceptionFrame& frame) {
       if (rejected_++ % 100 == 0) std::cerr << "eco-policy: refused perception: " << *why << "\n";
       continue;
     }
-    served.push_back(std::move(p));
+    next.served.push_back(std::move(p));
   }
-  if (served.empty()) return;
+  if (next.served.empty()) return;
   // The tick's SPaT comes from eco-spat, over another topic, computed from the signal states
-  // published just before this frame: give it a moment to arrive.
-  const auto deadline =
-      std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.spat_wait_ms);
-  const auto spat_complete = [&] {
-    for (const auto& p : served) {
-      if (p.intersection_id.empty()) continue;
-      const auto s = recent_spat_.find(p.intersection_id);
-      if (s == recent_spat_.end() || !s->second.contains(tick)) return false;
-    }
-    return true;
-  };
-  absorb_spat();
-  while (!spat_complete()) {
-    const auto left = deadline - std::chrono::steady_clock::now();
-    if (left <= std::chrono::nanoseconds(0)) break;
-    spat_.wait(left);
-    absorb_spat();
+  // published just before this frame: it usually arrives a moment after it.
+  if (config_.spat_wait_ms == 0 || spat_complete(next)) {
+    answer(next);
+    return;
   }
+  next.deadline =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.spat_wait_ms);
+  pending_ = std::move(next);
+}
+
+bool PolicyNode::spat_complete(const PendingTick& pending) const {
+  for (const auto& p : pending.served) {
+    if (p.intersection_id.empty()) continue;
+    const auto s = recent_spat_.find(p.intersection_id);
+    if (s == recent_spat_.end() || !s->second.contains(pending.tick)) return false;
+  }
+  return true;
+}
+
+void PolicyNode::answer(const PendingTick& pending) {
   eco_msgs::control::CommandBatch batch;
   batch.policy_instance(instance_);
-  batch.tick(tick);
-  for (auto& local : served) {
+  batch.tick(pending.tick);
+  for (const auto& local : pending.served) {
+    control::Perception perception = local.perception;
     bool stale = false;
     if (!local.intersection_id.empty()) {
       // Without a usable SPaT, or without its signal group in it, the AV drives without a
       // signal (nominal: IDM).
-      if (const spat::SpatFrame* spat = usable_spat(local.intersection_id, tick, stale)) {
-        control::join_spat(local.perception, *spat, local.signal_group, frame.time_s());
+      if (const spat::SpatFrame* spat = usable_spat(local.intersection_id, pending.tick, stale)) {
+        control::join_spat(perception, *spat, local.signal_group, pending.time_s);
       } else {
         ++without_spat_;
       }
     }
-    const std::optional<control::Decision> a = policy_->decide(local.perception);
+    const std::optional<control::Decision> a = policy_->decide(perception);
     eco_msgs::control::ActuationCommand& c = batch.commands().emplace_back();
     c.vehicle_id(local.vehicle_id);
-    c.tick(tick);
+    c.tick(pending.tick);
     if (stale) ++stale_spat_;
     c.stale_spat(stale);
     c.defer(!a.has_value());
@@ -229,18 +267,24 @@ const spat::SpatFrame* PolicyNode::usable_spat(const std::string& intersection, 
 
 void PolicyNode::run(const std::filesystem::path& health_file) {
   service::HealthFile health(health_file);
+  // How often a tick whose SPaT is overdue is looked for: it is answered at most a quarter of
+  // the SPaT wait late.
+  const auto period = std::chrono::milliseconds(std::clamp(config_.spat_wait_ms / 4, 1, 200));
   while (!service::stop_requested()) {
     health.beat();
     simulators_.update(perception_.matched());
     spat_services_.update(spat_.matched());
-    if (!perception_.wait(std::chrono::milliseconds(200))) {
-      absorb_spat();
-      continue;
-    }
-    // New weights take over between ticks, never within one.
     absorb_weights();
-    for (const auto& frame : perception_.take()) serve_tick(frame);
+    {
+      std::lock_guard lock(mutex_);
+      if (pending_ && std::chrono::steady_clock::now() >= pending_->deadline) {
+        answer(*pending_);
+        pending_.reset();
+      }
+    }
+    std::this_thread::sleep_for(period);
   }
+  std::lock_guard lock(mutex_);
   std::cerr << "eco-policy: sent " << commands_sent_ << " commands to " << vehicles_served_.size()
             << " AVs; " << stale_spat_ << " with stale SPaT, " << without_spat_ << " without SPaT, "
             << rejected_ << " inputs refused\n";

@@ -1,13 +1,17 @@
 #pragma once
 // A vehicle's policy service: for each perception frame of the simulator it joins every served
-// AV's perception with its intersection's SPaT, asks the driving policy, and sends the tick's
-// commands as one batch.
+// AV's perception with its intersection's SPaT of the same tick, asks the driving policy, and
+// sends the tick's commands as one batch.
+#include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "control/policy.hpp"
 #include "dds/participant.hpp"
@@ -48,43 +52,67 @@ struct VehicleFilter {
 class PolicyNode {
  public:
   PolicyNode(const PolicyConfig& config, VehicleFilter filter);
+  // Stops the receive-thread handlers before the members they use go.
+  ~PolicyNode();
+  PolicyNode(const PolicyNode&) = delete;
+  PolicyNode& operator=(const PolicyNode&) = delete;
+  // Serves until stop is requested. Ticks are answered on DDS's receive thread, as soon as a
+  // tick's perception and its SPaT are both in; this thread answers those whose SPaT is overdue,
+  // swaps in new weights and keeps the health file.
   void run(const std::filesystem::path& health_file);
 
  private:
-  void serve_tick(const eco_msgs::v2x::PerceptionFrame& frame);
-  void absorb_spat();
+  // A perception frame whose served AVs wait for their intersections' SPaT of the same tick.
+  struct PendingTick {
+    std::uint64_t tick = 0;
+    double time_s = 0.0;
+    std::vector<sumo::LocalPerception> served;
+    std::chrono::steady_clock::time_point deadline;  // answered then with the SPaT held
+  };
+
+  // Handlers, on the receive thread, under mutex_.
+  void on_perception(const eco_msgs::v2x::PerceptionFrame& frame);
+  void on_spat(const eco_msgs::v2x::Spat& message);
+  bool spat_complete(const PendingTick& pending) const;
+  // Decides the tick's commands and sends them as one batch.
+  void answer(const PendingTick& pending);
+  // The SPaT to act on for an AV at `tick`: this tick's, else the newest held if young enough.
+  // Logs when an intersection's SPaT goes missing or stale, and when it returns.
+  const spat::SpatFrame* usable_spat(const std::string& intersection, std::uint64_t tick,
+                                     bool& stale);
   void absorb_weights();
 
   PolicyConfig config_;
   VehicleFilter filter_;
-  std::unique_ptr<control::Policy> policy_;
-  dds::Participant participant_;
-  dds::Reader<eco_msgs::v2x::PerceptionFrame, eco_msgs::v2x::PerceptionFramePubSubType> perception_;
-  dds::Reader<eco_msgs::v2x::Spat, eco_msgs::v2x::SpatPubSubType> spat_;
-  dds::Writer<eco_msgs::control::CommandBatch, eco_msgs::control::CommandBatchPubSubType> commands_;
-  std::string instance_;  // this process among the policies: the key of its command batches
-  std::optional<
-      dds::Reader<eco_msgs::training::PolicyWeights, eco_msgs::training::PolicyWeightsPubSubType>>
-      weights_;
+  std::mutex mutex_;  // over everything below that a handler touches
+  bool stopping_ = false;
+  std::unique_ptr<control::Policy> policy_;  // replaced under mutex_, between ticks
   // Recent SPaT per intersection by tick. Ticks restart with every episode, so it is cleared
   // when the perception frames' episode changes.
   std::map<std::string, std::map<std::uint64_t, spat::SpatFrame>> recent_spat_;
   std::string episode_id_;
+  std::optional<PendingTick> pending_;                          // of episode_id_
   std::optional<eco_msgs::control::CommandBatch> last_answer_;  // of episode_id_
   long rejected_ = 0;
   long stale_spat_ = 0;
   long without_spat_ = 0;            // commands computed without SPaT (missing or too old)
   std::set<std::string> spat_lost_;  // intersections whose AVs drive without SPaT now
   std::set<std::string> spat_seen_;  // intersections whose SPaT has been usable once
-  // The SPaT to act on for an AV at `tick`: this tick's, else the newest held if young enough.
-  // Logs when an intersection's SPaT goes missing or stale, and when it returns.
-  const spat::SpatFrame* usable_spat(const std::string& intersection, std::uint64_t tick,
-                                     bool& stale);
+  long commands_sent_ = 0;
+  std::set<std::string> vehicles_served_;
+  std::string instance_;  // this process among the policies: the key of its command batches
   // The peers the policy depends on, logged when they come and go.
   dds::PeerWatch simulators_{"eco-policy", "the simulator"};
   dds::PeerWatch spat_services_{"eco-policy", "the SPaT service"};
-  long commands_sent_ = 0;
-  std::set<std::string> vehicles_served_;
+
+  dds::Participant participant_;
+  dds::Writer<eco_msgs::control::CommandBatch, eco_msgs::control::CommandBatchPubSubType> commands_;
+  std::optional<
+      dds::Reader<eco_msgs::training::PolicyWeights, eco_msgs::training::PolicyWeightsPubSubType>>
+      weights_;
+  // Last: their handlers use every member above, and they go first when the node does.
+  dds::Reader<eco_msgs::v2x::Spat, eco_msgs::v2x::SpatPubSubType> spat_;
+  dds::Reader<eco_msgs::v2x::PerceptionFrame, eco_msgs::v2x::PerceptionFramePubSubType> perception_;
 };
 
 }  // namespace eco::policy_service
