@@ -113,13 +113,15 @@
          catch up when the simulator runs flat out -->
     <data_writer profile_name="eco/v2x/vehicle_state">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
-             must cover max_instances x max_samples_per_instance. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles). A vehicle's
+             unread ticks must fit the simulator's lead over its monitors (monitor_window_ticks,
+             200; 64 did not). max_samples must cover max_instances x max_samples_per_instance;
+             memory is taken as samples come. -->
         <resourceLimitsQos>
-          <max_samples>320000</max_samples>
+          <max_samples>5120000</max_samples>
           <max_instances>5000</max_instances>
-          <max_samples_per_instance>64</max_samples_per_instance>
+          <max_samples_per_instance>1024</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -134,13 +136,15 @@
          catch up when the simulator runs flat out -->
     <data_reader profile_name="eco/v2x/vehicle_state">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
-             must cover max_instances x max_samples_per_instance. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
+        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles). A vehicle's
+             unread ticks must fit the simulator's lead over its monitors (monitor_window_ticks,
+             200; 64 did not). max_samples must cover max_instances x max_samples_per_instance;
+             memory is taken as samples come. -->
         <resourceLimitsQos>
-          <max_samples>320000</max_samples>
+          <max_samples>5120000</max_samples>
           <max_instances>5000</max_instances>
-          <max_samples_per_instance>64</max_samples_per_instance>
+          <max_samples_per_instance>1024</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -216,16 +220,18 @@
         <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
-    <!-- eco/sim/clock: closes each tick -->
+    <!-- eco/sim/clock: closes each tick; as deep as the vehicle states' ticks -->
     <data_writer profile_name="eco/sim/clock">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
-             must cover max_instances x max_samples_per_instance. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos>
+        <!-- One instance per simulator. A simulator flat out runs up to monitor_window_ticks
+             (200, configs/services/simulator.yaml) ahead of its monitors, so their unread ticks
+             must fit (64 did not: a monitor in a container lost clocks). max_samples must cover
+             max_instances x max_samples_per_instance; memory is taken as samples come. -->
         <resourceLimitsQos>
-          <max_samples>320000</max_samples>
-          <max_instances>5000</max_instances>
-          <max_samples_per_instance>64</max_samples_per_instance>
+          <max_samples>262144</max_samples>
+          <max_instances>64</max_instances>
+          <max_samples_per_instance>4096</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -236,16 +242,18 @@
            so the simulator's wait for its monitors at an episode's end is short. -->
       <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
     </data_writer>
-    <!-- eco/sim/clock: closes each tick -->
+    <!-- eco/sim/clock: closes each tick; as deep as the vehicle states' ticks -->
     <data_reader profile_name="eco/sim/clock">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
-        <!-- One instance per vehicle (Fast DDS's default of 10 would drop vehicles); max_samples
-             must cover max_instances x max_samples_per_instance. -->
+        <historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos>
+        <!-- One instance per simulator. A simulator flat out runs up to monitor_window_ticks
+             (200, configs/services/simulator.yaml) ahead of its monitors, so their unread ticks
+             must fit (64 did not: a monitor in a container lost clocks). max_samples must cover
+             max_instances x max_samples_per_instance; memory is taken as samples come. -->
         <resourceLimitsQos>
-          <max_samples>320000</max_samples>
-          <max_instances>5000</max_instances>
-          <max_samples_per_instance>64</max_samples_per_instance>
+          <max_samples>262144</max_samples>
+          <max_instances>64</max_instances>
+          <max_samples_per_instance>4096</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>

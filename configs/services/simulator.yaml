@@ -10,6 +10,8 @@ fallback: idm           # idm | nominal: what drives an AV whose command is late
 max_accel_m_s2: 2.6     # commands outside [-max_decel, max_accel] are invalid
 max_decel_m_s2: 4.5
 wait_for_policy_s: 10   # at start, wait this long for the policies and monitors to subscribe (0: none)
+monitor_window_ticks: 200  # run at most this many ticks ahead of the slowest emission monitor (0: no bound)
+monitor_wait_ms: 2000   # how long one window waits for the monitors to catch up before going on
 realtime_factor: 0      # pace to this many times real time for watching (0: as fast as possible)
 scenario:               # what runs when the command line names no scenario: the README's demo
   catalog: ../../out/scenarios/smoke/catalog.csv

@@ -40,7 +40,7 @@ VehicleSample from_dds(const eco_msgs::v2x::VehicleState& s) {
 }
 
 TickClock from_dds(const eco_msgs::sim::Clock& c) {
-  return {c.simulation_id(), c.episode_id(), c.tick(), c.time_s(), c.step_s()};
+  return {c.simulation_id(), c.episode_id(), c.tick(), c.time_s(), c.step_s(), c.vehicle_states()};
 }
 
 LockstepCounts lockstep_of(const eco_msgs::sim::Clock& c) {

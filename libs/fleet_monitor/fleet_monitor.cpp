@@ -118,11 +118,12 @@ void FleetMonitor::on_vehicle_state(const VehicleSample& state, WallTime now) {
 
 MonitorOutput FleetMonitor::advance(WallTime now) {
   MonitorOutput out;
-  // Complete ticks, oldest first. An episode that is ending has sent everything: no grace.
+  // Complete ticks, oldest first. An episode that is ending has sent everything: no grace, but a
+  // clock that says how many states its tick has still waits for a repair in flight.
   while (true) {
-    const bool force =
-        assembler_.has_clock() && finishing_.contains(assembler_.front_clock().episode_id);
-    auto ready = assembler_.next(now, timing_.tick_grace, force);
+    const bool force = assembler_.has_clock() && assembler_.front_clock().vehicle_states == 0 &&
+                       finishing_.contains(assembler_.front_clock().episode_id);
+    auto ready = assembler_.next(now, timing_.tick_grace, timing_.repair_wait, force);
     if (!ready) break;
     process(*ready, now, out);
   }
@@ -166,7 +167,9 @@ MonitorOutput FleetMonitor::advance(WallTime now) {
 
 MonitorOutput FleetMonitor::flush(WallTime now) {
   MonitorOutput out;
-  while (auto ready = assembler_.next(now, timing_.tick_grace, true)) process(*ready, now, out);
+  while (auto ready = assembler_.next(now, timing_.tick_grace, timing_.repair_wait, true)) {
+    process(*ready, now, out);
+  }
   if (const auto p = progress()) out.progress.push_back(*p);
   return out;
 }

@@ -27,10 +27,14 @@ struct MonitorTiming {
   std::chrono::milliseconds silence_timeout{10'000};
   // A clock waits this long for states still in flight on the other reader.
   std::chrono::milliseconds tick_grace{20};
+  // A clock that says how many states its tick has waits this long for those not yet in (a
+  // reliable writer repairing a lost one sends it after later ticks' data).
+  std::chrono::milliseconds repair_wait{2'000};
   // An end event waits this long for the episode's last clocks, which travel on another topic.
   std::chrono::milliseconds finish_grace{500};
-  // States whose clock has not come after this long are dropped.
-  std::chrono::milliseconds state_expiry{1'000};
+  // States whose clock has not come after this long are dropped. Long enough for a monitor
+  // stalled for a few seconds (its clocks repaired after it resumes) to keep them.
+  std::chrono::milliseconds state_expiry{5'000};
 };
 
 // What a report says: the open episode, or the last one after it ended.

@@ -40,6 +40,7 @@ struct TickClock {
   std::uint64_t tick = 0;
   double time_s = 0.0;
   double step_s = 0.0;
+  std::uint32_t vehicle_states = 0;  // written for the tick; 0: not said
 };
 
 enum class EpisodeEventKind { started, finished, aborted };

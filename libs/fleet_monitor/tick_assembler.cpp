@@ -1,5 +1,7 @@
 #include "fleet_monitor/tick_assembler.hpp"
 
+#include <iterator>
+
 namespace eco::fleet_monitor {
 
 std::optional<std::string> TickAssembler::add_state(VehicleSample state, WallTime now) {
@@ -18,20 +20,38 @@ void TickAssembler::add_unmeasured(std::string vehicle_id, std::uint64_t tick, W
 }
 
 void TickAssembler::add_clock(TickClock clock, WallTime now) {
-  clocks_.push_back({std::move(clock), now});
+  auto at = clocks_.end();
+  while (at != clocks_.begin()) {
+    const TickClock& before = std::prev(at)->clock;
+    if (before.episode_id != clock.episode_id || before.tick < clock.tick) break;
+    --at;
+  }
+  clocks_.insert(at, {std::move(clock), now});
 }
 
 std::optional<TickAssembler::Ready> TickAssembler::next(WallTime now,
                                                         std::chrono::milliseconds grace,
+                                                        std::chrono::milliseconds repair_wait,
                                                         bool force) {
   if (clocks_.empty()) return std::nullopt;
   const QueuedClock& front = clocks_.front();
-  const bool later_data =
-      clocks_.size() > 1 || pending_.upper_bound(front.clock.tick) != pending_.end();
-  if (!force && !later_data && now - front.received < grace) return std::nullopt;
+  if (!force && front.clock.vehicle_states > 0) {
+    if (arrived(front.clock.tick) < front.clock.vehicle_states &&
+        now - front.received < repair_wait) {
+      return std::nullopt;
+    }
+  } else if (!force) {
+    const bool later_data =
+        clocks_.size() > 1 || pending_.upper_bound(front.clock.tick) != pending_.end();
+    if (!later_data && now - front.received < grace) return std::nullopt;
+  }
+  const bool skips =
+      last_ && last_->episode_id == front.clock.episode_id && front.clock.tick > last_->tick + 1;
+  if (!force && skips && now - front.received < repair_wait) return std::nullopt;
 
   Ready ready;
   ready.clock = front.clock;
+  last_ = front.clock;
   clocks_.pop_front();
   for (auto it = pending_.begin(); it != pending_.end() && it->first <= ready.clock.tick;) {
     PendingTick& p = it->second;
@@ -68,6 +88,14 @@ std::vector<VehicleSample> TickAssembler::drop_through(std::uint64_t tick) {
     it = pending_.erase(it);
   }
   return out;
+}
+
+std::size_t TickAssembler::arrived(std::uint64_t tick) const {
+  const auto it = pending_.find(tick);
+  if (it == pending_.end()) return 0;
+  std::size_t n = it->second.vehicles.size();
+  for (const auto& id : it->second.unmeasured) n += it->second.vehicles.contains(id) ? 0 : 1;
+  return n;
 }
 
 bool TickAssembler::has_clock_of(const std::string& episode_id) const {

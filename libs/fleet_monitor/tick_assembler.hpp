@@ -1,7 +1,11 @@
 #pragma once
-// Puts each tick together from two topics: the vehicle states of a tick arrive before its clock,
-// on another reader, so a tick is complete when its clock is in, and then (allowing for a reader
-// delivering a moment later) once data of a later tick shows up or a short grace has passed.
+// Puts each tick together from two topics: the vehicle states of a tick are written before its
+// clock, on another writer. A clock that says how many states its tick has completes the tick
+// once they are all in (a state lost and repaired may come after later ticks' data), or after
+// `repair_wait`; one that does not say completes it when data of a later tick shows up or a
+// short grace has passed (allowing for a reader delivering a moment later). Clocks of an episode
+// are taken in tick order, and a clock that skips a tick waits up to `repair_wait` for the
+// skipped one (a lost clock repaired after the next).
 #include <chrono>
 #include <cstdint>
 #include <deque>
@@ -31,7 +35,8 @@ class TickAssembler {
   };
   // The oldest clock whose tick is complete, with its states; with `force`, the oldest clock
   // regardless of the grace (the episode is ending and nothing more will come).
-  std::optional<Ready> next(WallTime now, std::chrono::milliseconds grace, bool force = false);
+  std::optional<Ready> next(WallTime now, std::chrono::milliseconds grace,
+                            std::chrono::milliseconds repair_wait, bool force = false);
 
   // States waiting longer than `max_age` for a clock that is not coming.
   std::vector<VehicleSample> expire(WallTime now, std::chrono::milliseconds max_age);
@@ -55,8 +60,13 @@ class TickAssembler {
     std::unordered_set<std::string> vehicles;
     std::unordered_set<std::string> unmeasured;
   };
-  std::deque<QueuedClock> clocks_;
+  // States of `tick` in so far, accepted or not.
+  std::size_t arrived(std::uint64_t tick) const;
+
+  std::deque<QueuedClock> clocks_;  // in arrival order, but by tick within an episode
   std::map<std::uint64_t, PendingTick> pending_;
+  // The last clock handed out: the next of its episode is expected at tick + 1.
+  std::optional<TickClock> last_;
 };
 
 }  // namespace eco::fleet_monitor

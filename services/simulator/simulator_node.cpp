@@ -37,6 +37,10 @@ SimulatorConfig load_simulator_config(const std::filesystem::path& file) {
   c.wait_for_policy_s = root.number_or("wait_for_policy_s", {0, 3600}, c.wait_for_policy_s);
   c.av_type = root.text_or("av_type", c.av_type);
   c.realtime_factor = root.number_or("realtime_factor", {0, 1000}, c.realtime_factor);
+  c.monitor_window_ticks = static_cast<int>(
+      root.integer_or("monitor_window_ticks", {0, 1000000}, c.monitor_window_ticks));
+  c.monitor_wait_ms =
+      static_cast<int>(root.integer_or("monitor_wait_ms", {1, 600000}, c.monitor_wait_ms));
   const config::Section scenario = root.section_or_empty("scenario");
   if (scenario.has("catalog")) {
     c.default_catalog = service::config_relative(root, scenario.text("catalog"));
@@ -167,6 +171,7 @@ void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, do
   // Gathering every vehicle's state costs SUMO a lookup per vehicle and value, and the topic is
   // volatile: without a reader (an evaluation through the deployment has no monitor) there is no
   // one to tell.
+  std::uint32_t states_written = 0;
   if (states_.matched() > 0) {
     for (const auto& id : vehicle.getIDList()) {
       eco_msgs::v2x::VehicleState s;
@@ -183,7 +188,7 @@ void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, do
       s.x_m(pos.x);
       s.y_m(pos.y);
       s.sumo_co2_mg_per_s(vehicle.getCO2Emission(id));
-      states_.write(s);
+      if (states_.write(s)) ++states_written;
     }
   }
   eco_msgs::sim::Clock clock;
@@ -195,8 +200,23 @@ void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, do
   clock.commands_applied(counts_.applied);
   clock.commands_missed(counts_.missed);
   clock.commands_stale_spat(counts_.stale_spat);
+  clock.vehicle_states(states_written);
   clock_.write(clock);
   last_clock_ = ClockTick{tick_, now};
+  keep_monitors_in_window();
+}
+
+void DdsLockstep::keep_monitors_in_window() {
+  const auto window = static_cast<std::uint64_t>(config_.monitor_window_ticks);
+  if (window == 0 || tick_ == 0 || tick_ % window != 0 || states_.matched() == 0) return;
+  if (wait_delivered(std::chrono::milliseconds(config_.monitor_wait_ms))) return;
+  // A monitor that is gone is unmatched within the participant lease; one that is alive but
+  // slower than this gets the next window.
+  if (counts_.monitor_waits_timed_out++ == 0) {
+    std::cerr << "eco-simulator: tick " << tick_ << ": the monitors are more than " << window
+              << " ticks behind after " << config_.monitor_wait_ms
+              << " ms; going on (said once per episode)\n";
+  }
 }
 
 std::map<std::string, eco_msgs::control::ActuationCommand> DdsLockstep::collect_commands(

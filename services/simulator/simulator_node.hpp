@@ -38,6 +38,13 @@ struct SimulatorConfig {
   std::string av_type = "av";    // vehicles of this SUMO type are the AVs
   int expected_policies = 1;     // policy processes to wait for before the first tick
   int expected_monitors = 0;     // emission monitors to wait for before the first tick
+  // A simulator flat out may run at most this many ticks ahead of its slowest monitor: every
+  // that many ticks it waits (up to monitor_wait_ms) until the monitors have acknowledged every
+  // vehicle state and clock. Without it a monitor that falls behind loses datagrams, and the
+  // repairs of a reliable writer then slow both sides down together (seen in containers).
+  // 0: never waits.
+  int monitor_window_ticks = 200;
+  int monitor_wait_ms = 2000;
   // The scenario run when the command line names none.
   std::filesystem::path default_catalog;
   std::string default_scenario;
@@ -46,12 +53,13 @@ struct SimulatorConfig {
 SimulatorConfig load_simulator_config(const std::filesystem::path& file);
 
 struct LockstepCounts {
-  std::uint64_t applied = 0;     // valid commands applied
-  std::uint64_t missed = 0;      // AV-ticks that fell back
-  std::uint64_t invalid = 0;     // commands refused (NaN, out of range, wrong tick)
-  std::uint64_t duplicated = 0;  // a second command for the same AV and tick
-  std::uint64_t stale_spat = 0;  // applied commands decided without the tick's SPaT
-  std::uint64_t resent = 0;      // ticks sent again, unanswered after resend_ms
+  std::uint64_t applied = 0;                  // valid commands applied
+  std::uint64_t missed = 0;                   // AV-ticks that fell back
+  std::uint64_t invalid = 0;                  // commands refused (NaN, out of range, wrong tick)
+  std::uint64_t duplicated = 0;               // a second command for the same AV and tick
+  std::uint64_t stale_spat = 0;               // applied commands decided without the tick's SPaT
+  std::uint64_t resent = 0;                   // ticks sent again, unanswered after resend_ms
+  std::uint64_t monitor_waits_timed_out = 0;  // windows the monitors did not catch up within
 };
 
 // The AV controller of an episode run over DDS.
@@ -81,6 +89,7 @@ class DdsLockstep final : public sumo::AvController {
   void resend_tick();
   void publish_tick(const std::vector<sumo::LocalPerception>& avs, double now);
   void publish_maps();
+  void keep_monitors_in_window();
   void report_fallback(std::size_t fell_back, std::size_t avs);
   std::map<std::string, eco_msgs::control::ActuationCommand> collect_commands(
       const std::vector<sumo::LocalPerception>& avs);

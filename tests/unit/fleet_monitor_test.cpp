@@ -372,21 +372,24 @@ TEST(WindowAccumulator, RollsOverOnSimulatedTimeAndClosesTheLastAtTheEnd) {
 TEST(TickAssembler, ATickIsCompleteWhenLaterDataArrivesOrTheGracePassed) {
   TickAssembler a;
   const milliseconds grace(20);
+  const milliseconds repair(500);
   EXPECT_FALSE(a.add_state(state("v", 0, 1.0), at_ms(0)));
   EXPECT_TRUE(a.add_state(state("v", 0, 1.0), at_ms(0)));  // a vehicle twice in a tick
   a.add_clock(clock_of("e", 0), at_ms(1));
-  EXPECT_FALSE(a.next(at_ms(5), grace));
-  auto r = a.next(at_ms(25), grace);
+  EXPECT_FALSE(a.next(at_ms(5), grace, repair));
+  auto r = a.next(at_ms(25), grace, repair);
   ASSERT_TRUE(r);
   EXPECT_EQ(r->states.size(), 1u);
   EXPECT_TRUE(r->stale.empty());
 
-  // States of tick 2 with no clock for tick 1: tick 3's clock closes 3; 2 is stale.
+  // States of tick 2 with no clock for ticks 1 and 2: tick 3's clock waits repair_wait for the
+  // skipped ones, then closes 3; 2 is stale.
   EXPECT_FALSE(a.add_state(state("v", 2, 1.0), at_ms(30)));
   EXPECT_FALSE(a.add_state(state("v", 3, 1.0), at_ms(31)));
   a.add_clock(clock_of("e", 3), at_ms(32));
   EXPECT_FALSE(a.add_state(state("v", 4, 1.0), at_ms(33)));  // later data: no grace needed
-  r = a.next(at_ms(33), grace);
+  EXPECT_FALSE(a.next(at_ms(33), grace, repair));            // but ticks 1 and 2 were skipped
+  r = a.next(at_ms(532), grace, repair);
   ASSERT_TRUE(r);
   EXPECT_EQ(r->clock.tick, 3u);
   EXPECT_EQ(r->states.size(), 1u);
@@ -394,6 +397,50 @@ TEST(TickAssembler, ATickIsCompleteWhenLaterDataArrivesOrTheGracePassed) {
   EXPECT_EQ(a.pending_states(), 1u);
   EXPECT_EQ(a.expire(at_ms(2000), milliseconds(1000)).size(), 1u);
   EXPECT_EQ(a.pending_states(), 0u);
+}
+
+// A state lost and repaired arrives after its tick's clock and after the next tick's data: a
+// clock that says how many states its tick has waits for it (and not beyond repair_wait).
+TEST(TickAssembler, AClockThatCountsItsStatesWaitsForARepairedOne) {
+  TickAssembler a;
+  const milliseconds grace(20);
+  const milliseconds repair(500);
+  TickClock c0 = clock_of("e", 0);
+  c0.vehicle_states = 2;
+  EXPECT_FALSE(a.add_state(state("v", 0, 1.0), at_ms(0)));
+  a.add_clock(c0, at_ms(1));
+  EXPECT_FALSE(a.add_state(state("v", 1, 1.0), at_ms(2)));  // later data: not enough here
+  EXPECT_FALSE(a.next(at_ms(100), grace, repair));
+  EXPECT_FALSE(a.add_state(state("w", 0, 1.0), at_ms(150)));  // the repair
+  auto r = a.next(at_ms(150), grace, repair);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->states.size(), 2u);
+  EXPECT_TRUE(r->stale.empty());
+
+  // A state that never comes: the tick goes after repair_wait with what it has; a rejected
+  // state counts as in.
+  TickClock c1 = clock_of("e", 1);
+  c1.vehicle_states = 3;
+  a.add_unmeasured("x", 1, at_ms(160));
+  a.add_clock(c1, at_ms(160));
+  EXPECT_FALSE(a.next(at_ms(600), grace, repair));
+  r = a.next(at_ms(660), grace, repair);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->states.size(), 1u);
+  EXPECT_EQ(r->unmeasured, std::vector<std::string>{"x"});
+
+  // Tick 2's clock lost and repaired after tick 3's: both come out, in tick order.
+  a.add_clock(clock_of("e", 3), at_ms(700));
+  EXPECT_FALSE(a.add_state(state("v", 2, 1.0), at_ms(700)));
+  EXPECT_FALSE(a.next(at_ms(710), grace, repair));  // tick 2 is skipped
+  a.add_clock(clock_of("e", 2), at_ms(720));
+  r = a.next(at_ms(720), grace, repair);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->clock.tick, 2u);
+  EXPECT_EQ(r->states.size(), 1u);
+  r = a.next(at_ms(760), grace, repair);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->clock.tick, 3u);
 }
 
 // ---------------------------------------------------------------------------------------------
