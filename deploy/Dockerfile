@@ -1,33 +1,29 @@
-# syntax=docker/dockerfile:1
 # The image of the eco-driving services (deploy/compose.yaml runs four containers of it).
-# Built and checked by tests/container/image_test.sh (with Podman; README, Deployment).
+# Built and checked by tests/container/image_test.sh (Docker or Podman; README, Deployment).
 #
-# Build from the repository root. The NeuralMOVES data sits beside the checkout
-# (../shared/data/neuralmoves), outside the build context, so it comes in through a named build
-# context, "shared" (BuildKit, Docker 23 or newer); the build arg NEURALMOVES_DIR is its path
-# inside that context:
-#   docker build -f deploy/Dockerfile --build-context shared=../shared \
-#     --build-arg NEURALMOVES_DIR=data/neuralmoves -t eco-mrtl:latest .
-# deploy/compose.yaml passes the same (build.additional_contexts and build.args).
+# Build from the repository root, with any builder (BuildKit or the legacy one; no frontend
+# image to pull, no named contexts):
+#   docker build -f deploy/Dockerfile -t eco-mrtl:latest .
+# The NeuralMOVES data is not in the image: it sits beside the checkout
+# (../shared/data/neuralmoves) and a container mounts it read-only at /opt/shared/data/neuralmoves
+# (deploy/compose.yaml does), where ECO_NEURALMOVES_DIR below points.
 FROM debian:bookworm
 
-ARG NEURALMOVES_DIR=data/neuralmoves
 ARG ECO_PRESET=release
 
 SHELL ["/bin/bash", "-o", "pipefail", "-c"]
 ENV DEBIAN_FRONTEND=noninteractive
 
-# The layout of a checkout: the sources in /opt/eco, the shared data in /opt/shared, so the build
-# finds ../shared/data/neuralmoves as it does on a workstation and the services run from /opt/eco
-# with the same relative config paths (configs/services/*.yaml) as in the compose commands.
+# The layout of a checkout: the sources in /opt/eco, the shared data mounted at /opt/shared, so
+# the build compiles in ../shared/data/neuralmoves as on a workstation and the services run from
+# /opt/eco with the same relative config paths (configs/services/*.yaml) as in the compose
+# commands.
 WORKDIR /opt/eco
 
 # The package list lives in deploy/eco.sh only; copied alone first, so this layer is rebuilt
 # when the list changes and reused when only the sources do.
 COPY deploy/eco.sh deploy/eco.sh
 RUN deploy/eco.sh install && rm -rf /var/lib/apt/lists/*
-
-COPY --from=shared ${NEURALMOVES_DIR} /opt/shared/data/neuralmoves
 
 # Only what the build needs: a host's build/ or out/ folders must not come along (a CMake cache
 # from another path would break the configure step).

@@ -1,6 +1,9 @@
 # The eco-driving deployment: four DDS services on one host. One description, two runners:
 #   docker compose -f deploy/compose.yaml up --build --exit-code-from simulator   (containers)
 #   eco-launch up --exit-with simulator                                           (native)
+# Written for Compose v2 and for Debian bookworm's docker-compose 1.29 alike, hence no top-level
+# `name` (1.29 refuses it) and no named build contexts (neither 1.29 nor the legacy builder has
+# them): the image is built from the checkout alone.
 # Docker Compose ignores the x-* keys; eco-launch reads x-native (the host's command lines, paths
 # relative to the repository) in place of the container values and ignores the container-only
 # keys (image, build, volumes, network_mode, ipc) with one note. `eco-launch config` prints the
@@ -8,8 +11,6 @@
 #
 # A $ that the shell must see is written $$: Compose (and eco-launch) interpolate ${VAR} and $VAR
 # in every value, and refuse "$(".
-name: eco-mrtl
-
 # Native runs only: where the services run and find their programs.
 x-native:
   project_dir: ..  # relative to this file: the repository
@@ -18,18 +19,18 @@ x-native:
   path: ["${ECO_BUILD_DIR:-build/release}/services/*"]
   dirs: [out/run]  # health files and the emissions database
 
+# The NeuralMOVES data of the paper's group stays beside the checkout (../shared), outside the
+# image: every container mounts it read-only where the image's ECO_NEURALMOVES_DIR points.
+# ECO_NEURALMOVES_DIR on the host names another copy.
+x-neuralmoves: &neuralmoves ${ECO_NEURALMOVES_DIR:-../../shared/data/neuralmoves}:/opt/shared/data/neuralmoves:ro
+
 # Shared by every service (YAML merge keys).
 x-service: &service
   image: eco-mrtl:latest
   build:
     context: ..
     dockerfile: deploy/Dockerfile
-    # The NeuralMOVES data lives beside the checkout, outside the build context: a named context
-    # brings it in; NEURALMOVES_DIR is its path inside that context (see deploy/Dockerfile).
-    additional_contexts:
-      shared: ../../shared
-    args:
-      NEURALMOVES_DIR: data/neuralmoves
+  volumes: [*neuralmoves]
   # DDS over loopback (configs/dds/loopback.xml) needs the host's network.
   network_mode: host
   stop_grace_period: 10s
@@ -55,6 +56,7 @@ services:
               --health-file, /run/eco/emission-monitor.health,
               --http-port, "${ECO_DASHBOARD_PORT:-8787}"]
     volumes:
+      - *neuralmoves
       - emissions:/var/lib/eco
     healthcheck:
       <<: *health
@@ -123,3 +125,4 @@ services:
 
 volumes:
   emissions:
+    name: eco-mrtl-emissions  # the same whatever the project is called

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # The container image of deploy/Dockerfile, built and exercised. Not part of ctest: it needs a
 # container engine, and a first build takes about 15 minutes on 2 cores (the package layer is
-# cached after that). Builds the image as deploy/compose.yaml does (the named context `shared`
-# for NeuralMOVES), then, in a container on the host network, evaluates two smoke scenarios with
-# the nominal controller in process and through the image's own eco-spat, eco-policy and
-# eco-simulator over DDS (`eco-eval --transport dds`), and requires the same results, trajectory
-# digests included.
+# cached after that). Builds the image as deploy/compose.yaml does, then, in a container on the
+# host network with the NeuralMOVES data mounted as the compose file mounts it, evaluates two
+# smoke scenarios with the nominal controller in process and through the image's own eco-spat,
+# eco-policy and eco-simulator over DDS (`eco-eval --transport dds`), and requires the same
+# results, trajectory digests included.
 #
 #   tests/container/image_test.sh [SHARED_DIR]
 #
@@ -31,12 +31,13 @@ build_options=(--network host)
 read -r -a extra <<< "${ECO_BUILD_OPTIONS:-}"
 echo "== building $image with $engine" >&2
 "$engine" build "${build_options[@]}" "${extra[@]+"${extra[@]}"}" -f "$root/deploy/Dockerfile" \
-  --build-context "shared=$shared" --build-arg NEURALMOVES_DIR=data/neuralmoves -t "$image" "$root"
+  -t "$image" "$root"
 
 echo "== in the image: eco-eval in process and --transport dds" >&2
 # The image's smoke suite (generated at build time) and the repository's comparison script, both
 # under /opt/eco, the image's working folder.
-"$engine" run --rm --network host "$image" bash -c '
+"$engine" run --rm --network host \
+  -v "$shared/data/neuralmoves:/opt/shared/data/neuralmoves:ro" "$image" bash -c '
   set -euo pipefail
   catalog=out/scenarios/smoke/catalog.csv
   out=$(mktemp -d)
