@@ -1,5 +1,6 @@
 // eco-simulator: one SUMO episode in lockstep with the deployed policy services over DDS.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 
@@ -107,8 +108,9 @@ int run(const Request& r) {
   spec.timing = timing;
   spec.emergency_decel_m_s2 = config.evaluation.emergency_decel_m_s2;
   spec.av_type = config.av_type;
-  const auto announce = [&](eco_msgs::sim::EpisodeEventKind kind, const std::string& detail,
-                            const std::optional<eco::simulator::DdsLockstep::ClockTick>& last) {
+  const auto announce = [&](eco_msgs::sim::EpisodeEventKind kind, const std::string& detail = "",
+                            const std::optional<eco::simulator::DdsLockstep::ClockTick>& last =
+                                std::nullopt) {
     eco_msgs::sim::EpisodeEvent e;
     if (last) {
       e.tick(last->tick);
@@ -123,7 +125,7 @@ int run(const Request& r) {
     e.detail(detail);
     events.write(e);
   };
-  announce(eco_msgs::sim::EPISODE_STARTED, "", std::nullopt);
+  announce(eco_msgs::sim::EPISODE_STARTED);
   spec.on_step = [&] {
     health.beat("running");
     return !eco::service::stop_requested();
@@ -134,9 +136,14 @@ int run(const Request& r) {
   announce(stopped ? eco_msgs::sim::EPISODE_ABORTED : eco_msgs::sim::EPISODE_FINISHED,
            stopped ? "stopped by signal" : "", lockstep.last_clock());
   // The monitors hear the episode's last ticks and its end before this process, which repairs
-  // their lost samples, is gone.
+  // their lost samples, is gone. One budget for both waits.
   constexpr std::chrono::milliseconds kDeliveryTimeout{2000};
-  if (!lockstep.wait_delivered(kDeliveryTimeout) || !events.wait_acknowledged(kDeliveryTimeout)) {
+  const auto until = std::chrono::steady_clock::now() + kDeliveryTimeout;
+  const auto left = [&] {
+    return std::max(std::chrono::nanoseconds(until - std::chrono::steady_clock::now()),
+                    std::chrono::nanoseconds(0));
+  };
+  if (!lockstep.wait_delivered(kDeliveryTimeout) || !events.wait_acknowledged(left())) {
     std::cerr
         << "eco-simulator: the monitors had not acknowledged the episode's last samples after "
         << kDeliveryTimeout.count() << " ms\n";
