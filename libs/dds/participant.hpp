@@ -68,9 +68,13 @@ class Writer {
 
   bool write(const T& sample) { return writer_->write(const_cast<T*>(&sample)); }
   // Blocks until every matched reliable reader has acknowledged what was written (at once for a
-  // best-effort writer), or the timeout passes; true when they have. A process about to exit
-  // calls it: its writer's repairs of lost samples end with it.
-  bool wait_acknowledged(std::chrono::nanoseconds timeout) {
+  // best-effort writer), or `until` passes; true when they have. A process about to exit calls
+  // it: its writer's repairs of lost samples end with it. A deadline, not a timeout, so that
+  // waits on several writers share one budget.
+  bool wait_acknowledged(std::chrono::steady_clock::time_point until) {
+    const auto timeout =
+        std::max(std::chrono::nanoseconds(until - std::chrono::steady_clock::now()),
+                 std::chrono::nanoseconds(0));
     const auto s = std::chrono::duration_cast<std::chrono::seconds>(timeout);
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(timeout - s);
     return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(

@@ -129,10 +129,7 @@ void PolicyNode::on_spat(const eco_msgs::v2x::Spat& message) {
   auto& held = recent_spat_[frame.intersection_id];
   held[frame.tick] = std::move(frame);
   while (held.size() > 16) held.erase(held.begin());
-  if (pending_ && spat_complete(*pending_)) {
-    answer(*pending_);
-    pending_.reset();
-  }
+  if (pending_ && spat_complete(*pending_)) answer_pending();
 }
 
 void PolicyNode::on_perception(const eco_msgs::v2x::PerceptionFrame& frame) {
@@ -148,12 +145,9 @@ void PolicyNode::on_perception(const eco_msgs::v2x::PerceptionFrame& frame) {
     }
     if (pending_ && pending_->tick == tick) return;
   }
-  if (pending_) {
-    // The simulator has moved on from the tick still waiting for SPaT: answer it with what is
-    // held, as its deadline would have.
-    answer(*pending_);
-    pending_.reset();
-  }
+  // The simulator has moved on from a tick still waiting for SPaT: answer it with what is held,
+  // as its deadline would have.
+  if (pending_) answer_pending();
   if (frame.episode_id() != episode_id_) {
     // A new episode: the SPaT held belongs to the old one, except frames of this episode's
     // first ticks that may have arrived before its first perception. Keep those no newer than
@@ -197,23 +191,27 @@ bool PolicyNode::spat_complete(const PendingTick& pending) const {
   return true;
 }
 
-void PolicyNode::answer(const PendingTick& pending) {
+void PolicyNode::answer_pending() {
+  answer(*pending_);
+  pending_.reset();
+}
+
+void PolicyNode::answer(PendingTick& pending) {
   eco_msgs::control::CommandBatch batch;
   batch.policy_instance(instance_);
   batch.tick(pending.tick);
-  for (const auto& local : pending.served) {
-    control::Perception perception = local.perception;
+  for (auto& local : pending.served) {
     bool stale = false;
     if (!local.intersection_id.empty()) {
       // Without a usable SPaT, or without its signal group in it, the AV drives without a
       // signal (nominal: IDM).
       if (const spat::SpatFrame* spat = usable_spat(local.intersection_id, pending.tick, stale)) {
-        control::join_spat(perception, *spat, local.signal_group, pending.time_s);
+        control::join_spat(local.perception, *spat, local.signal_group, pending.time_s);
       } else {
         ++without_spat_;
       }
     }
-    const std::optional<control::Decision> a = policy_->decide(perception);
+    const std::optional<control::Decision> a = policy_->decide(local.perception);
     eco_msgs::control::ActuationCommand& c = batch.commands().emplace_back();
     c.vehicle_id(local.vehicle_id);
     c.tick(pending.tick);
@@ -277,10 +275,7 @@ void PolicyNode::run(const std::filesystem::path& health_file) {
     absorb_weights();
     {
       std::lock_guard lock(mutex_);
-      if (pending_ && std::chrono::steady_clock::now() >= pending_->deadline) {
-        answer(*pending_);
-        pending_.reset();
-      }
+      if (pending_ && std::chrono::steady_clock::now() >= pending_->deadline) answer_pending();
     }
     std::this_thread::sleep_for(period);
   }

@@ -74,8 +74,10 @@ class PolicyNode {
   void on_perception(const eco_msgs::v2x::PerceptionFrame& frame);
   void on_spat(const eco_msgs::v2x::Spat& message);
   bool spat_complete(const PendingTick& pending) const;
-  // Decides the tick's commands and sends them as one batch.
-  void answer(const PendingTick& pending);
+  // Decides the tick's commands (joining each AV's perception with its SPaT in place) and sends
+  // them as one batch.
+  void answer(PendingTick& pending);
+  void answer_pending();  // answer(*pending_), which then waits no more
   // The SPaT to act on for an AV at `tick`: this tick's, else the newest held if young enough.
   // Logs when an intersection's SPaT goes missing or stale, and when it returns.
   const spat::SpatFrame* usable_spat(const std::string& intersection, std::uint64_t tick,

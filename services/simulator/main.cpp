@@ -1,6 +1,5 @@
 // eco-simulator: one SUMO episode in lockstep with the deployed policy services over DDS.
 #include <CLI/CLI.hpp>
-#include <algorithm>
 #include <chrono>
 #include <iostream>
 
@@ -139,11 +138,7 @@ int run(const Request& r) {
   // their lost samples, is gone. One budget for both waits.
   constexpr std::chrono::milliseconds kDeliveryTimeout{2000};
   const auto until = std::chrono::steady_clock::now() + kDeliveryTimeout;
-  const auto left = [&] {
-    return std::max(std::chrono::nanoseconds(until - std::chrono::steady_clock::now()),
-                    std::chrono::nanoseconds(0));
-  };
-  if (!lockstep.wait_delivered(kDeliveryTimeout) || !events.wait_acknowledged(left())) {
+  if (!lockstep.wait_delivered(until) || !events.wait_acknowledged(until)) {
     std::cerr
         << "eco-simulator: the monitors had not acknowledged the episode's last samples after "
         << kDeliveryTimeout.count() << " ms\n";

@@ -96,11 +96,9 @@ void DdsLockstep::wait_for_peers() {
   }
 }
 
-bool DdsLockstep::wait_delivered(std::chrono::milliseconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  const bool states = states_.wait_acknowledged(timeout);
-  const auto left = std::max(until - std::chrono::steady_clock::now(), std::chrono::nanoseconds(0));
-  return clock_.wait_acknowledged(left) && states;
+bool DdsLockstep::wait_delivered(std::chrono::steady_clock::time_point until) {
+  const bool states = states_.wait_acknowledged(until);
+  return clock_.wait_acknowledged(until) && states;
 }
 
 // MAP: every signal-controlled lane with its length, speed limit and signal groups, once per
@@ -209,7 +207,9 @@ void DdsLockstep::publish_tick(const std::vector<sumo::LocalPerception>& avs, do
 void DdsLockstep::keep_monitors_in_window() {
   const auto window = static_cast<std::uint64_t>(config_.monitor_window_ticks);
   if (window == 0 || tick_ == 0 || tick_ % window != 0 || states_.matched() == 0) return;
-  if (wait_delivered(std::chrono::milliseconds(config_.monitor_wait_ms))) return;
+  const auto until =
+      std::chrono::steady_clock::now() + std::chrono::milliseconds(config_.monitor_wait_ms);
+  if (wait_delivered(until)) return;
   // A monitor that is gone is unmatched within the participant lease; one that is alive but
   // slower than this gets the next window.
   if (counts_.monitor_waits_timed_out++ == 0) {

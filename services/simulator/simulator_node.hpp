@@ -79,9 +79,9 @@ class DdsLockstep final : public sumo::AvController {
   };
   const std::optional<ClockTick>& last_clock() const { return last_clock_; }
   void wait_for_peers();
-  // At the episode's end: until the monitors have acknowledged every vehicle state and clock, or
-  // the timeout passes (false then).
-  bool wait_delivered(std::chrono::milliseconds timeout);
+  // Until the monitors have acknowledged every vehicle state and clock, or `until` passes (false
+  // then): at the episode's end, and every monitor_window_ticks.
+  bool wait_delivered(std::chrono::steady_clock::time_point until);
 
  private:
   void open_tick();
