@@ -6,6 +6,7 @@ dds:
 evaluation: ../eval/default.yaml   # episode timing, emission fleet and nominal parameters
 deadline_ms: 200        # how long a tick waits for its commands
 resend_ms: 50           # a tick unanswered this long is published again (a lost or early sample)
+command_poll_us: 300    # a tick polls this long for its commands before it blocks (0: blocks at once)
 fallback: idm           # idm | nominal: what drives an AV whose command is late, missing or invalid
 max_accel_m_s2: 2.6     # commands outside [-max_decel, max_accel] are invalid
 max_decel_m_s2: 4.5

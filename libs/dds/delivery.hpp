@@ -9,6 +9,11 @@
 // under a mutex of its own, releases it and then wakes the waiter (one wake-up, and the waiter
 // never touches the reader's mutex); SampleHandler hands each sample to a function there and
 // then (no wake-up at all).
+//
+// A waiter that expects its answer within microseconds (the simulator, a tick's commands) may
+// poll before it blocks: the wake-up of a blocked thread is a large share of a loopback round
+// trip on a busy host, and a thread that yields while it polls leaves the core to whoever needs it.
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -18,6 +23,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <functional>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 namespace eco::dds {
@@ -57,6 +63,7 @@ class ArrivalQueue final : public eprosima::fastdds::dds::DataReaderListener {
       std::lock_guard lock(mutex_);
       for (auto& s : arrived) queue_.push_back(std::move(s));
       while (capacity_ > 0 && queue_.size() > capacity_) queue_.pop_front();
+      queued_.store(true, std::memory_order_release);
     }
     arrival_.notify_all();
   }
@@ -66,10 +73,21 @@ class ArrivalQueue final : public eprosima::fastdds::dds::DataReaderListener {
     std::vector<T> out(std::make_move_iterator(queue_.begin()),
                        std::make_move_iterator(queue_.end()));
     queue_.clear();
+    queued_.store(false, std::memory_order_release);
     return out;
   }
 
-  bool wait(std::chrono::nanoseconds timeout) {
+  // Polls for up to `spin` (yielding the core between looks), then blocks for the rest of
+  // `timeout`; true when a sample is queued.
+  bool wait(std::chrono::nanoseconds timeout,
+            std::chrono::nanoseconds spin = std::chrono::nanoseconds::zero()) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto spin_until = start + std::min(spin, timeout);
+    while (std::chrono::steady_clock::now() < spin_until) {
+      if (queued_.load(std::memory_order_acquire)) return true;
+      std::this_thread::yield();
+    }
+    timeout -= std::chrono::steady_clock::now() - start;
     std::unique_lock lock(mutex_);
     return arrival_.wait_for(lock, timeout, [&] { return !queue_.empty(); });
   }
@@ -78,7 +96,8 @@ class ArrivalQueue final : public eprosima::fastdds::dds::DataReaderListener {
   std::mutex mutex_;
   std::condition_variable arrival_;
   std::deque<T> queue_;
-  std::size_t capacity_ = 0;  // 0: unbounded, until set_capacity
+  std::atomic<bool> queued_{false};  // !queue_.empty(), for a waiter that polls without the mutex
+  std::size_t capacity_ = 0;         // 0: unbounded, until set_capacity
 };
 
 // Each sample to `handle` on the receive thread, for work per sample that is short and never

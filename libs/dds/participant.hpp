@@ -119,9 +119,11 @@ class Reader {
     take_each<T>(reader_, [&](const T& sample) { out.push_back(sample); });
     return out;
   }
-  // Blocks until a sample is unread or the timeout passes; true when one is.
-  bool wait(std::chrono::nanoseconds timeout) {
-    if (arrivals_) return arrivals_->wait(timeout);
+  // Blocks until a sample is unread or the timeout passes; true when one is. A reader that
+  // delivers on_arrival polls for the first `spin` of it (ArrivalQueue::wait).
+  bool wait(std::chrono::nanoseconds timeout,
+            std::chrono::nanoseconds spin = std::chrono::nanoseconds::zero()) {
+    if (arrivals_) return arrivals_->wait(timeout, spin);
     const auto s = std::chrono::duration_cast<std::chrono::seconds>(timeout);
     const auto ns = timeout - s;
     return reader_->wait_for_unread_message(eprosima::fastrtps::Duration_t(

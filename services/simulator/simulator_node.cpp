@@ -31,6 +31,8 @@ SimulatorConfig load_simulator_config(const std::filesystem::path& file) {
   c.evaluation = eval::load_eval_config(evaluation);
   c.deadline_ms = static_cast<int>(root.integer_or("deadline_ms", {1, 60000}, c.deadline_ms));
   c.resend_ms = static_cast<int>(root.integer_or("resend_ms", {1, 60000}, c.resend_ms));
+  c.command_poll_us =
+      static_cast<int>(root.integer_or("command_poll_us", {0, 100000}, c.command_poll_us));
   c.fallback = root.choice_or("fallback", {"idm", "nominal"}, c.fallback);
   c.max_accel_m_s2 = root.number_or("max_accel_m_s2", {0.1, 20}, c.max_accel_m_s2);
   c.max_decel_m_s2 = root.number_or("max_decel_m_s2", {0.1, 20}, c.max_decel_m_s2);
@@ -256,8 +258,10 @@ std::map<std::string, eco_msgs::control::ActuationCommand> DdsLockstep::collect_
       resend_tick();
       quiet_since = now;
     }
-    commands_.wait(std::min<std::chrono::nanoseconds>(
-        {deadline - now, quiet_since + resend_after - now, std::chrono::milliseconds(5)}));
+    commands_.wait(
+        std::min<std::chrono::nanoseconds>(
+            {deadline - now, quiet_since + resend_after - now, std::chrono::milliseconds(5)}),
+        std::chrono::microseconds(config_.command_poll_us));
   }
   return valid;
 }

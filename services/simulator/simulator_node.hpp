@@ -30,6 +30,9 @@ struct SimulatorConfig {
   int deadline_ms = 200;
   // A tick unanswered this long goes out again (resend_tick), until the deadline.
   int resend_ms = 50;
+  // How long a tick polls for its commands before it blocks (ArrivalQueue::wait): most answers
+  // come within a loopback round trip, and waking a blocked thread adds to every one.
+  int command_poll_us = 300;
   std::string fallback = "idm";
   double max_accel_m_s2 = 2.6;
   double max_decel_m_s2 = 4.5;

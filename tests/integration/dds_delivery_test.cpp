@@ -45,6 +45,27 @@ TEST(ArrivalQueue, WaitReturnsWhenASampleArrivesAndTimesOutWithout) {
   EXPECT_EQ(queue.take(), (std::vector<int>{7}));
 }
 
+TEST(ArrivalQueue, AWaitThatPollsFirstSeesSamplesDuringAndAfterThePoll) {
+  eco::dds::ArrivalQueue<int> queue;
+  queue.push({1});
+  EXPECT_TRUE(queue.wait(1ms, 1s));  // queued before: found by the first look
+  EXPECT_EQ(queue.take(), (std::vector<int>{1}));
+  // A poll longer than the timeout ends with the timeout.
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(queue.wait(20ms, 10s));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 5s);
+  for (const auto arrives_after : {5ms, 100ms}) {  // within the 30 ms poll, then after it
+    std::thread producer([&] {
+      std::this_thread::sleep_for(arrives_after);
+      queue.push({2});
+    });
+    EXPECT_TRUE(queue.wait(10s, 30ms)) << "a sample after " << arrives_after.count() << " ms";
+    producer.join();
+    EXPECT_EQ(queue.take(), (std::vector<int>{2}));
+  }
+  EXPECT_FALSE(queue.wait(0ms, 0ms));  // taken: nothing left
+}
+
 // Domain 232, above every other test's range (tests/CMakeLists.txt); the cases of this file,
 // each its own process, take turns on it through a lock file held until the process exits.
 int claim_domain() {
