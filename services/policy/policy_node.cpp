@@ -126,9 +126,7 @@ void PolicyNode::on_spat(const eco_msgs::v2x::Spat& message) {
     if (rejected_++ % 100 == 0) std::cerr << "eco-policy: refused SPaT: " << *why << "\n";
     return;
   }
-  auto& held = recent_spat_[frame.intersection_id];
-  held[frame.tick] = std::move(frame);
-  while (held.size() > 16) held.erase(held.begin());
+  recent_spat_.add(std::move(frame));
   if (pending_ && spat_complete(*pending_)) answer_pending();
 }
 
@@ -154,9 +152,7 @@ void PolicyNode::on_perception(const eco_msgs::v2x::PerceptionFrame& frame) {
     // this tick.
     episode_id_ = frame.episode_id();
     last_answer_.reset();
-    for (auto& [id, frames] : recent_spat_) {
-      std::erase_if(frames, [&](const auto& f) { return f.first > tick; });
-    }
+    recent_spat_.drop_after(tick);
   }
   PendingTick next;
   next.tick = tick;
@@ -185,8 +181,7 @@ void PolicyNode::on_perception(const eco_msgs::v2x::PerceptionFrame& frame) {
 bool PolicyNode::spat_complete(const PendingTick& pending) const {
   for (const auto& p : pending.served) {
     if (p.intersection_id.empty()) continue;
-    const auto s = recent_spat_.find(p.intersection_id);
-    if (s == recent_spat_.end() || !s->second.contains(pending.tick)) return false;
+    if (recent_spat_.at(p.intersection_id, pending.tick) == nullptr) return false;
   }
   return true;
 }
@@ -233,18 +228,14 @@ void PolicyNode::answer(PendingTick& pending) {
 
 const spat::SpatFrame* PolicyNode::usable_spat(const std::string& intersection, std::uint64_t tick,
                                                bool& stale) {
-  const auto s = recent_spat_.find(intersection);
-  const spat::SpatFrame* frame = nullptr;
+  // This tick's SPaT, else the newest held (SPaT is a best-effort broadcast).
+  const spat::SpatFrame* frame = recent_spat_.at(intersection, tick);
+  stale = frame == nullptr;
+  if (stale) frame = recent_spat_.newest(intersection);
   double age_s = std::numeric_limits<double>::infinity();
-  stale = true;
-  if (s != recent_spat_.end() && !s->second.empty()) {
-    // This tick's SPaT, else the newest held (SPaT is a best-effort broadcast).
-    const auto exact = s->second.find(tick);
-    const auto& [frame_tick, newest] = exact != s->second.end() ? *exact : *s->second.rbegin();
-    stale = exact == s->second.end();
-    age_s =
-        frame_tick <= tick ? static_cast<double>(tick - frame_tick) * config_.nominal.step_s : 0.0;
-    frame = &newest;
+  if (frame != nullptr) {
+    age_s = frame->tick <= tick ? static_cast<double>(tick - frame->tick) * config_.nominal.step_s
+                                : 0.0;
   }
   const bool usable = frame != nullptr && age_s <= config_.max_spat_age_s;
   if (!usable && spat_lost_.insert(intersection).second) {

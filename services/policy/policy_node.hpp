@@ -19,7 +19,7 @@
 #include "idl/controlPubSubTypes.h"
 #include "idl/trainingPubSubTypes.h"
 #include "idl/v2xPubSubTypes.h"
-#include "spat/spat_frame.hpp"
+#include "spat/spat_history.hpp"
 #include "sumo/av_fleet.hpp"
 
 namespace eco::policy_service {
@@ -89,9 +89,9 @@ class PolicyNode {
   std::mutex mutex_;  // over everything below that a handler touches
   bool stopping_ = false;
   std::unique_ptr<control::Policy> policy_;  // replaced under mutex_, between ticks
-  // Recent SPaT per intersection by tick. Ticks restart with every episode, so it is cleared
-  // when the perception frames' episode changes.
-  std::map<std::string, std::map<std::uint64_t, spat::SpatFrame>> recent_spat_;
+  // Recent SPaT per intersection by tick. Ticks restart with every episode: frames of later
+  // ticks than a new episode's first perception frame are dropped then.
+  spat::SpatHistory recent_spat_{16};
   std::string episode_id_;
   std::optional<PendingTick> pending_;                          // of episode_id_
   std::optional<eco_msgs::control::CommandBatch> last_answer_;  // of episode_id_

@@ -1,7 +1,9 @@
 // A stand-in for an intruder on the deployment's DDS domain, for the dds_security test: it
 // joins with whatever identity the environment gives it (ECO_DDS_KEYSTORE and the enclave its
 // --name selects, or none), then publishes forged SPaT or policy weights, or counts the vehicle
-// states it hears. It reports what it managed, one "probe:" line each:
+// states it hears. Forging SPaT, it also listens to the genuine SPaT where it may, and answers
+// each frame with forged ones for the same tick and the next: a policy that takes them drives
+// on them. It reports what it managed, one "probe:" line each:
 //   probe: writer eco/v2x/spat refused: ...            (exit 3: access control said no)
 //   probe: wrote N eco/v2x/spat samples, at most M readers matched
 //   probe: heard N eco/v2x/vehicle_state samples, at most M writers matched
@@ -11,7 +13,7 @@
 #include <chrono>
 #include <csignal>
 #include <iostream>
-#include <optional>
+#include <memory>
 #include <thread>
 
 #include "dds/participant.hpp"
@@ -34,13 +36,12 @@ Clock::time_point after(double seconds) {
 namespace v2x = eco_msgs::v2x;
 namespace training = eco_msgs::training;
 
-// Red for every signal group for the next 60 s, at ticks beyond any real one: a policy that
-// took it would hold it as the newest frame and drive on it.
-v2x::Spat forged_spat(const std::string& intersection, std::uint64_t n) {
+// Red for every signal group for the next 60 s.
+v2x::Spat forged_spat(const std::string& intersection, std::uint64_t tick) {
   v2x::Spat s;
   s.intersection_id(intersection);
   s.revision(1);
-  s.tick(1'000'000 + n);
+  s.tick(tick);
   s.timestamp_s(0.0);
   for (unsigned short g = 0; g < 16; ++g) {
     v2x::MovementState m;
@@ -65,15 +66,26 @@ training::PolicyWeights forged_weights(const std::string& run, std::uint64_t n) 
   return w;
 }
 
-template <typename Writer, typename Make>
-int publish(eco::dds::Participant& participant, const char* topic, double seconds, Make make) {
-  std::optional<Writer> writer;
+// The writer, or why access control refused it (printed; then the probe exits 3).
+template <typename Writer>
+std::unique_ptr<Writer> open_writer(eco::dds::Participant& participant, const char* topic) {
   try {
-    writer.emplace(participant, topic);
+    return std::make_unique<Writer>(participant, topic);
   } catch (const eco::dds::DdsError& e) {
     std::cout << "probe: writer " << topic << " refused: " << e.what() << std::endl;
-    return 3;
+    return nullptr;
   }
+}
+
+void report_written(const char* topic, std::size_t written, std::size_t matched) {
+  std::cout << "probe: wrote " << written << " " << topic << " samples, at most " << matched
+            << " readers matched" << std::endl;
+}
+
+template <typename Writer, typename Make>
+int publish(eco::dds::Participant& participant, const char* topic, double seconds, Make make) {
+  const auto writer = open_writer<Writer>(participant, topic);
+  if (!writer) return 3;
   std::size_t written = 0, matched = 0;
   const auto end = after(seconds);
   while (running(end)) {
@@ -81,8 +93,56 @@ int publish(eco::dds::Participant& participant, const char* topic, double second
     if (writer->write(make(written))) ++written;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  std::cout << "probe: wrote " << written << " " << topic << " samples, at most " << matched
-            << " readers matched" << std::endl;
+  report_written(topic, written, matched);
+  return 0;
+}
+
+using SpatWriter = eco::dds::Writer<v2x::Spat, v2x::SpatPubSubType>;
+using SpatReader = eco::dds::Reader<v2x::Spat, v2x::SpatPubSubType>;
+
+// Forged SPaT for `intersection`: 20 frames a second at ticks beyond any real one (a policy that
+// took them would hold them as its newest), and, where the probe may read SPaT, every genuine
+// frame answered at once with forged ones for its tick and the next: the first replaces the
+// genuine frame wherever a policy has not yet acted on it, the second arrives before that
+// tick's genuine frame.
+int forge_spat(eco::dds::Participant& participant, double seconds,
+               const std::string& intersection) {
+  const auto writer = open_writer<SpatWriter>(participant, eco::dds::topics::kSpat);
+  if (!writer) return 3;
+  std::unique_ptr<SpatReader> genuine;
+  try {
+    genuine = std::make_unique<SpatReader>(participant, eco::dds::topics::kSpat,
+                                           eco::dds::Delivery::on_arrival);
+  } catch (const eco::dds::DdsError& e) {
+    std::cout << "probe: reader " << eco::dds::topics::kSpat << " refused: " << e.what()
+              << std::endl;
+  }
+  constexpr std::uint64_t kFarTick = 1'000'000;
+  // That reader is matched with this writer too, from the moment both exist: the readers
+  // counted are the others.
+  const std::size_t own = genuine ? 1 : 0;
+  std::size_t written = 0, matched = 0, far = 0;
+  auto next_far = Clock::now();
+  const auto end = after(seconds);
+  while (running(end)) {
+    matched = std::max(matched, writer->matched() - std::min(own, writer->matched()));
+    if (Clock::now() >= next_far) {
+      if (writer->write(forged_spat(intersection, kFarTick + far++))) ++written;
+      next_far += std::chrono::milliseconds(50);
+    }
+    if (!genuine) {
+      std::this_thread::sleep_until(next_far);
+      continue;
+    }
+    genuine->wait(std::chrono::milliseconds(5));
+    for (const auto& s : genuine->take()) {
+      if (s.intersection_id() != intersection || s.timestamp_s() == 0.0) continue;  // ours
+      for (const std::uint64_t tick : {s.tick(), s.tick() + 1}) {
+        if (writer->write(forged_spat(intersection, tick))) ++written;
+      }
+    }
+  }
+  report_written(eco::dds::topics::kSpat, written, matched);
   return 0;
 }
 
@@ -123,9 +183,7 @@ int main(int argc, char** argv) {
   try {
     eco::dds::Participant participant({profiles, domain, name});
     if (action == "spat") {
-      return publish<eco::dds::Writer<v2x::Spat, v2x::SpatPubSubType>>(
-          participant, eco::dds::topics::kSpat, seconds,
-          [&](std::uint64_t n) { return forged_spat(target, n); });
+      return forge_spat(participant, seconds, target);
     }
     if (action == "weights") {
       return publish<eco::dds::Writer<training::PolicyWeights, training::PolicyWeightsPubSubType>>(

@@ -180,8 +180,9 @@ start_policy follower4 --method mrtl --policy "$src/configs/policies/mrtl-p20/po
 probe_run open_spat "" "eco-emission-monitor:rogue" spat --target "$tls" --seconds 600; p_spat=$last_pid
 probe_run open_weights "" "eco-emission-monitor:rogue" weights --target rogue-run --seconds 5; p_weights=$last_pid
 sleep 1
-# Paced like the secure runs, so that the episode lasts long enough (8 s) for the forged frames
-# (20 per second) to crowd the policy's SPaT history.
+# Paced like the secure runs. The probe answers every genuine SPaT frame with forged ones for
+# the same tick and the next (dds_probe.cpp): the policy drives on whichever it holds when it
+# decides.
 run_simulator sim4 "$work/open4.csv" --policies 2 --realtime 40 || fail "the open simulator failed"
 wait "$p_weights" || fail "the weights probe failed"
 kill -TERM "$p_spat"; wait "$p_spat" || fail "the SPaT probe failed"   # it reports on SIGTERM
@@ -191,6 +192,5 @@ echo "open: stale SPaT $(column "$work/open4.csv" commands_stale_spat), trajecto
 probe_line open_spat | grep -Eq "at most [1-9][0-9]* readers" || fail "the open policy did not match the SPaT writer"
 probe_line open_weights | grep -Eq "at most [1-9][0-9]* readers" || fail "the open policy did not match the weights writer"
 grep -q "refused version .* of run rogue-run" "$work/follower4.log" || fail "the open policy did not hear the forged weights"
-[ "$(column "$work/open4.csv" commands_stale_spat)" -gt 0 ] || fail "the open policy did not act on the forged SPaT"
-[ "$(column "$work/open4.csv" trajectory_digest)" != "$baseline" ] || fail "the forged SPaT changed nothing"
+[ "$(column "$work/open4.csv" trajectory_digest)" != "$baseline" ] || fail "the open policy did not act on the forged SPaT"
 echo "dds security: all checks passed"
