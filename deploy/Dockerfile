@@ -7,7 +7,11 @@
 # The NeuralMOVES data is not in the image: it sits beside the checkout
 # (../shared/data/neuralmoves) and a container mounts it read-only at /opt/shared/data/neuralmoves
 # (deploy/compose.yaml does), where ECO_NEURALMOVES_DIR below points.
-FROM debian:bookworm
+#
+# Two stages: `build` has the development packages and compiles; the image itself has only
+# what the services need at run time (deploy/eco.sh: runtime_packages), the programs, the
+# configs and the smoke suite.
+FROM debian:bookworm AS build
 
 ARG ECO_PRESET=release
 
@@ -46,8 +50,24 @@ RUN cmake --preset "${ECO_PRESET}" -DECO_BUILD_TESTS=OFF -DECO_BUILD_BENCHMARKS=
  && rm -rf build \
  && eco-scenarios generate --suite configs/scenarios/smoke.yaml --out out/scenarios/smoke --quiet
 
-# The default scenario of the simulator's config (configs/services/simulator.yaml) comes from the
-# smoke suite generated above.
+FROM debian:bookworm
+
+SHELL ["/bin/bash", "-o", "pipefail", "-c"]
+ENV DEBIAN_FRONTEND=noninteractive
+WORKDIR /opt/eco
+
+COPY deploy/eco.sh deploy/eco.sh
+RUN deploy/eco.sh install-runtime && rm -rf /var/lib/apt/lists/*
+
+# The same paths as in the build stage: the programs find configs by the absolute /opt/eco paths
+# compiled in. The default scenario of the simulator's config (configs/services/simulator.yaml)
+# comes from the smoke suite generated there.
+COPY --from=build /usr/local/bin/eco-* /usr/local/bin/
+COPY --from=build /opt/eco/configs configs
+COPY --from=build /opt/eco/out out
+COPY --from=build /opt/eco/deploy deploy
+COPY tests/integration/same_results.py tests/integration/same_results.py
+
 # Not root: a system user owning only the health-file and database folders.
 RUN useradd --system --uid 10001 --home-dir /opt/eco --shell /usr/sbin/nologin eco \
  && mkdir -p /run/eco /var/lib/eco \

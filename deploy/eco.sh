@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # One entry point for setting up, building, running and testing the project on Debian bookworm.
 #   deploy/eco.sh install   Debian packages the project needs (apt-get; as root or with sudo)
+#   deploy/eco.sh install-runtime
+#                           only those the services need to run (the container image's)
 #   deploy/eco.sh build     configure and build with CMake preset $ECO_PRESET (default release)
 #   deploy/eco.sh run       install + build, then the main job: the V2X deployment (simulator,
 #                           SPaT, MRTL policy, emission monitor over DDS) on the default
@@ -40,6 +42,14 @@ packages=(
   chromium
   python3-matplotlib python3-sklearn
 )
+# What the services need at run time, and no more: the container image's runtime stage
+# (deploy/Dockerfile; `deploy/eco.sh install-runtime`). The shared libraries the programs link
+# (readelf -d: NEEDED), SUMO's own, python3 for the image's check (tests/container/image_test.sh)
+# and openssl for deploy/keystore.sh.
+runtime_packages=(
+  sumo libfastrtps2.9 libfastcdr1 libyaml-cpp0.7 libsqlite3-0 libssl3 libcpp-httplib0.11
+  python3 openssl
+)
 # npm runs the browser test's driver: Debian's unless a Node.js with its own npm is installed
 # already (NodeSource's nodejs conflicts with Debian's npm).
 command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
@@ -48,9 +58,9 @@ as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
 }
 
-install() {
+install_packages() {  # package... : those not installed yet, through apt-get
   local missing=()
-  for p in "${packages[@]}"; do
+  for p in "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if [ "${#missing[@]}" -gt 0 ]; then
@@ -60,6 +70,10 @@ install() {
     echo "wireshark-common wireshark-common/install-setuid boolean false" | as_root debconf-set-selections
     as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
   fi
+}
+
+install() {
+  install_packages "${packages[@]}"
   # The browser test's driver (playwright-core, exact version in the lock file), not a browser:
   # it drives Debian's /usr/bin/chromium. Absent where only this script was copied (the image).
   local npm_dir="$root/tests/browser"
@@ -166,6 +180,7 @@ report() {
 
 case "${1:-}" in
   install) install ;;
+  install-runtime) install_packages "${runtime_packages[@]}" ;;
   build) build ;;
   run) install; build; run ;;
   eval) install; build; evaluate ;;
@@ -174,5 +189,5 @@ case "${1:-}" in
   bench) install; build; bench ;;
   train) install; build; train ;;
   report) install; build; report ;;
-  *) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
+  *) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 2 ;;
 esac
