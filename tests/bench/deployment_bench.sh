@@ -23,7 +23,7 @@ for ((r = 1; r <= rounds; r++)); do
   done
 done
 python3 - "$work" "$rounds" <<'PY'
-import csv, sys
+import csv, statistics, sys
 work, rounds = sys.argv[1], int(sys.argv[2])
 def load(transport, r):
     return {x["scenario_id"]: x for x in csv.DictReader(open(f"{work}/{transport}-{r}.csv"))}
@@ -31,6 +31,7 @@ runs = [(load("inprocess", r), load("dds", r)) for r in range(1, rounds + 1)]
 print(f"{'scenario':12} {'in-process steps/s':>19} {'dds steps/s':>12} {'ratio':>6}")
 wall = {"inprocess": 0.0, "dds": 0.0}
 steps = 0
+ratios = []
 for sid in runs[0][0]:
     w = {"inprocess": 0.0, "dds": 0.0}
     n = 0
@@ -39,10 +40,16 @@ for sid in runs[0][0]:
         n += int(a[sid]["steps"])
     for k in w: wall[k] += w[k]
     steps += n
-    print(f"{sid:12} {n / w['inprocess']:19.0f} {n / w['dds']:12.0f} {w['inprocess'] / w['dds']:6.2f}")
+    ratios.append(w['inprocess'] / w['dds'])
+    print(f"{sid:12} {n / w['inprocess']:19.0f} {n / w['dds']:12.0f} {ratios[-1]:6.2f}")
 for r, (a, b) in enumerate(runs, 1):
     wa = sum(float(x["wall_s"]) for x in a.values()); wb = sum(float(x["wall_s"]) for x in b.values())
     print(f"{'round ' + str(r):12} {'':19} {'':12} {wa / wb:6.2f}")
 print(f"{'all':12} {steps / wall['inprocess']:19.0f} {steps / wall['dds']:12.0f} {wall['inprocess'] / wall['dds']:6.2f}")
+# "all" weighs the scenarios by their wall time; per scenario, the quick ones (few vehicles,
+# where a tick's two loopback hops outlast the step itself) count as much as the busy ones.
+ratios = sorted(ratios)
+print(f"per scenario: median {statistics.median(ratios):.2f}, range {ratios[0]:.2f}-{ratios[-1]:.2f}, "
+      f"{sum(r >= 0.5 for r in ratios)} of {len(ratios)} at 0.5 or more")
 PY
 "$build/tests/bench/lockstep_bench" "$build" "$root" 300
