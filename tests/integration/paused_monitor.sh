@@ -21,7 +21,7 @@ final_tick=$(python3 -c 'import sys, yaml; e = yaml.safe_load(open(sys.argv[1]))
 print(round(e["horizon_s"] / e["step_s"]) - 1)' "$short")
 
 one_run() {  # run number -> "ok", "fail: why" or "hang"
-  local run="$1" dir="$work/run$1"
+  local dir="$work/run$1"
   mkdir -p "$dir"
   pids=()
   "$svc/emission_monitor/eco-emission-monitor" --config "$src/configs/services/emission_monitor.yaml" \
