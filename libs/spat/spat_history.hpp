@@ -17,7 +17,7 @@ namespace eco::spat {
 
 class SpatHistory {
  public:
-  explicit SpatHistory(std::size_t frames_per_intersection = 16);
+  explicit SpatHistory(std::size_t frames_per_intersection);
 
   // A frame for a tick already held replaces it (a repeated broadcast).
   void add(SpatFrame frame);

@@ -89,8 +89,9 @@ class PolicyNode {
   std::mutex mutex_;  // over everything below that a handler touches
   bool stopping_ = false;
   std::unique_ptr<control::Policy> policy_;  // replaced under mutex_, between ticks
-  // Recent SPaT per intersection by tick. Ticks restart with every episode: frames of later
-  // ticks than a new episode's first perception frame are dropped then.
+  // Recent SPaT per intersection by tick, the last 16 frames of each (8 s at 0.5 s steps, more
+  // than max_spat_age_s). Ticks restart with every episode: frames of later ticks than a new
+  // episode's first perception frame are dropped then.
   spat::SpatHistory recent_spat_{16};
   std::string episode_id_;
   std::optional<PendingTick> pending_;                          // of episode_id_

@@ -125,7 +125,8 @@ int forge_spat(eco::dds::Participant& participant, double seconds,
   auto next_far = Clock::now();
   const auto end = after(seconds);
   while (running(end)) {
-    matched = std::max(matched, writer->matched() - std::min(own, writer->matched()));
+    const std::size_t readers = writer->matched();
+    matched = std::max(matched, readers > own ? readers - own : 0);
     if (Clock::now() >= next_far) {
       if (writer->write(forged_spat(intersection, kFarTick + far++))) ++written;
       next_far += std::chrono::milliseconds(50);
