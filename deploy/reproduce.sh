@@ -83,7 +83,7 @@ else
   read -r -a methods_redone <<< "$redo"
   for m in "${methods_redone[@]}"; do
     [[ " ${methods[*]} " == *" $m "* ]] || { echo "ECO_REPORT_METHODS: no method '$m' to evaluate" >&2; exit 2; }
-    rm -f "$results"/*-"$m".csv "$results"/noise/"$m"-*.csv
+    rm -f "$results"/*-"$m".csv "$results"/noise/"$m"-*.csv "$results"/noisy/paper-"$m"-*.csv
   done
   # The stages about to be redone leave the cost table; the others keep their measured times
   # (the suites too: here they are only checked, which is not what generating them costs).
@@ -171,6 +171,18 @@ for m in "${methods[@]}"; do
   end
 done
 
+# Safety under noise: the whole paper suite once more under the sweeps' strongest control noise,
+# for every method that commands AVs (IDM has no commands to disturb).
+strongest="${sigma2_levels[-1]}"
+mkdir -p "$results/noisy"
+for m in "${methods[@]}"; do
+  [ "$m" != idm ] || continue
+  begin "safety under noise of $m"
+  evaluate "$m" "$catalog" "$results/noisy/paper-$m-sigma2-$strongest.csv" \
+    --set "control_noise.sigma2=$strongest"
+  end
+done
+
 # Stages in the order of a full run (a partial one appended its own after the kept ones).
 {
   head -n 1 "$results/stages.csv"
@@ -180,6 +192,7 @@ done
       if (w[1] == "generate") key = (w[2] == "wide")
       if (w[1] == "evaluate") key = 10 + 10 * (w[4] == "wide") + rank[w[2]]
       if (w[1] == "noise") key = 30 + rank[w[4]]
+      if (w[1] == "safety") key = 40 + rank[w[5]]
       printf "%d\t%d\t%s\n", key, NR, $0 }' | sort -t "$(printf '\t')" -k1,1n -k2,2n | cut -f3-
 } > "$results/stages.csv.tmp"
 mv "$results/stages.csv.tmp" "$results/stages.csv"

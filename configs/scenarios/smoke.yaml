@@ -32,7 +32,7 @@ signal:
 human_driver:               # SUMO's IDM; SUMO's defaults
   accel_m_s2: 2.6
   decel_m_s2: 4.5
-  emergency_decel_m_s2: 9.0
+  emergency_decel_m_s2: 4.5  # SUMO: 9; no harder than the evaluation's emergency limit (README)
   tau_s: 1.0
   min_gap_m: 2.5
   delta: 4

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <regex>
 #include <stdexcept>
 
 #include "common/csv.hpp"
@@ -77,6 +78,56 @@ std::vector<SafetyRow> suite_safety(const Suite& s) {
     if (it != s.methods.end()) files.push_back({m.label, &it->second});
   }
   return safety_rows(s.name, files);
+}
+
+// The paper's suite once more under control noise: `noisy/paper-<method>-sigma2-<level>.csv`,
+// eco-eval with `control_noise.sigma2` set, one safety table per level. IDM commands nothing
+// that noise could disturb, so it has no such file.
+struct NoisySafety {
+  std::string level;  // σ², as in the file name
+  std::vector<SafetyRow> rows;
+};
+
+std::vector<NoisySafety> noisy_safety(const fs::path& dir, const ResultsFile& idm,
+                                      std::ostream& log) {
+  std::vector<NoisySafety> out;
+  if (!fs::is_directory(dir)) return out;
+  const std::regex name(R"(paper-([a-z]+)-sigma2-([0-9.]+)\.csv)");
+  std::map<double, std::map<std::string, ResultsFile>> by_level;  // σ² → method → results
+  std::map<double, std::string> level_text;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string base = e.path().filename().string();
+    std::smatch m;
+    if (!std::regex_match(base, m, name)) {
+      throw std::runtime_error(e.path().string() +
+                               ": a file of noisy/ is named paper-METHOD-sigma2-LEVEL.csv");
+    }
+    ResultsFile results = read_results(e.path());
+    if (results.method != m[1].str()) {
+      throw std::runtime_error(e.path().string() + ": holds method '" + results.method +
+                               "' but is named for '" + m[1].str() + "'");
+    }
+    pair_with_baseline(results, idm);  // throws unless it covers the whole suite, as IDM does
+    log << "eco-report: " << e.path().string() << ": " << results.rows.size() << " rows\n";
+    const double level = std::stod(m[2].str());
+    level_text[level] = m[2].str();
+    by_level[level].emplace(m[1].str(), std::move(results));
+  }
+  for (const auto& [level, methods] : by_level) {
+    std::vector<LabelledResults> files;
+    for (const auto& m : table1_methods()) {
+      const auto it = methods.find(m.method);
+      if (it != methods.end()) files.push_back({m.label, &it->second});
+    }
+    if (files.size() != methods.size()) {
+      throw std::runtime_error(dir.string() +
+                               ": a file of noisy/ names a method that is none of "
+                               "Table 1's");
+    }
+    out.push_back(
+        {level_text.at(level), safety_rows("paper:sigma2=" + level_text.at(level), files)});
+  }
+  return out;
 }
 
 PairFilter split_is(const std::string& split) {
@@ -203,6 +254,8 @@ void write_report(const ReportOptions& o, std::ostream& log) {
   const auto wide_safety = suite_safety(wide);
   auto all_safety = main_safety;
   all_safety.insert(all_safety.end(), wide_safety.begin(), wide_safety.end());
+  const auto noisy = noisy_safety(o.results_dir / "noisy", *main.idm, log);
+  for (const auto& n : noisy) all_safety.insert(all_safety.end(), n.rows.begin(), n.rows.end());
   write_file_atomically(o.out_dir / "safety.csv", safety_csv(all_safety));
 
   log << "eco-report: performance profiles\n";
@@ -277,8 +330,14 @@ void write_report(const ReportOptions& o, std::ostream& log) {
         "did not deliver as "
         "commanded. The paper's suite:\n\n" +
         safety_markdown(main_safety) +
-        (wide.idm ? "\nOut-of-range set:\n\n" + safety_markdown(wide_safety) : std::string()) +
-        "\n";
+        (wide.idm ? "\nOut-of-range set:\n\n" + safety_markdown(wide_safety) : std::string());
+    for (const auto& n : noisy) {
+      md +=
+          "\nThe paper's suite under control noise N(0, σ²), σ² = " + n.level +
+          " (m/s²)², on every AV command (IDM commands nothing, so it is not in this table):\n\n" +
+          safety_markdown(n.rows);
+    }
+    md += "\n";
     md +=
         "### Second emission model: SUMO's HBEFA3 CO2\n\n" + table1_markdown(hbefa, details) + "\n";
     md +=

@@ -14,7 +14,7 @@ mkdir -p "$res/noise"
 # Twelve scenarios (six approaches at 20 % and 100 %). IDM: CO2 100 g, speed 10 m/s, throughput
 # 1000 veh/h everywhere; nominal: CO2 90 at 20 % and 120 at 100 %, speed and throughput as IDM's.
 python3 - "$res" <<'PY'
-import sys
+import os, sys
 res = sys.argv[1]
 head = ("scenario_id,approach_id,method,penetration,seed,split,lane_length_m,inflow_veh_h,"
         "speed_limit_m_s,lanes,green_s,red_s,left_turn,phase_count,co2_g_per_veh,"
@@ -41,6 +41,9 @@ open(f"{res}/paper-nominal.csv", "w").write(rows("nominal", lambda p: 90 if p < 
                                                  safety="1,3,2,0,5"))
 open(f"{res}/noise/nominal-none-0.csv", "w").write(rows("nominal", lambda p: 90, range(1, 3)))
 open(f"{res}/noise/nominal-sigma2-0.5.csv", "w").write(rows("nominal", lambda p: 95, range(1, 3)))
+os.makedirs(f"{res}/noisy")
+open(f"{res}/noisy/paper-nominal-sigma2-1.0.csv", "w").write(rows("nominal", lambda p: 90,
+                                                                  safety="0,1,0,0,7"))
 PY
 printf 'stage,wall_s\nevaluate idm on paper,12.5\n' > "$res/stages.csv"
 
@@ -73,6 +76,10 @@ grep -q "| IDM | 20 % | 6 | 0 | 0 | 0 | 0 | 0 | 0 |" "$work/out/README.md" || fa
 grep -q "| Nominal policy | 100 % | 6 | 6 | 6 | 18 | 12 | 0 | 30 |" "$work/out/README.md" ||
   fail "nominal safety row"
 grep -q "^paper,Nominal policy,0.2,6,6,6,18,12,0,30$" "$work/out/safety.csv" || fail "safety csv"
+grep -q "| Nominal policy | 100 % | 6 | 0 | 0 | 6 | 0 | 0 | 42 |" "$work/out/README.md" ||
+  fail "nominal safety row under control noise"
+grep -q "^paper:sigma2=1.0,Nominal policy,1,6,0,0,6,0,0,42$" "$work/out/safety.csv" ||
+  fail "safety csv under control noise"
 grep -q "Out-of-range set" "$work/out/README.md" || fail "report sections"
 grep -q "](out/figure3-profiles.png)" "$readme" || fail "README links"
 grep -q "^tail$" "$readme" && ! grep -q "^old$" "$readme" || fail "README splice"
@@ -85,7 +92,12 @@ if [ "${#plots[@]}" -eq 0 ]; then
   done
 fi
 
-# Refusals: a file with a missing column, and one covering other scenarios than IDM's.
+# Refusals: a file of noisy/ named for no method and level, a file with a missing column, and one covering other scenarios than IDM's.
+touch "$res/noisy/paper-nominal.csv"
+if "$report" --results "$res" --out "$work/out2" --no-plots 2> "$work/err"; then fail "misnamed file accepted"; fi
+grep -q "paper-nominal.csv: a file of noisy/ is named paper-METHOD-sigma2-LEVEL.csv" "$work/err" \
+  || { cat "$work/err"; fail "misnamed file message"; }
+rm "$res/noisy/paper-nominal.csv"
 cut -d, -f1-21,23- "$res/paper-nominal.csv" > "$work/cut.csv" && mv "$work/cut.csv" "$res/paper-nominal.csv"
 if "$report" --results "$res" --out "$work/out2" --no-plots 2> "$work/err"; then fail "missing column accepted"; fi
 grep -q "paper-nominal.csv: not an eco-eval results file: missing column(s) throughput_veh_h" "$work/err" \
