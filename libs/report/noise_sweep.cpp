@@ -39,11 +39,7 @@ std::vector<SweepPoint> read_sweeps(const std::filesystem::path& dir, const Resu
                                ": a sweep file is named METHOD-AXIS-LEVEL.csv with AXIS one of "
                                "none, sigma2, bias_mean, spat_delay, spat_loss");
     }
-    const ResultsFile results = read_results(file);
-    if (results.method != m[1].str()) {
-      throw std::runtime_error(file.string() + ": holds method '" + results.method +
-                               "' but is named for '" + m[1].str() + "'");
-    }
+    const ResultsFile results = read_results(file, m[1].str());
     const auto pairs = pair_with_baseline(results, idm, /*subset=*/true);
     SweepPoint p;
     p.axis = m[2].str();

@@ -1,5 +1,6 @@
 #include "report/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -35,12 +36,12 @@ Suite load_suite(const fs::path& dir, const std::string& name, std::ostream& log
     s.idm_missing = "no IDM results file " + idm.filename().string();
     return s;
   }
-  s.idm = read_results(idm);
+  s.idm = read_results(idm, "idm");
   log << "eco-report: " << idm.string() << ": " << s.idm->rows.size() << " rows\n";
   for (const auto& m : table1_methods()) {
     const fs::path file = dir / (name + "-" + m.method + ".csv");
     if (!fs::exists(file)) continue;
-    s.methods.emplace(m.method, read_results(file));
+    s.methods.emplace(m.method, read_results(file, m.method));
     log << "eco-report: " << file.string() << ": " << s.methods.at(m.method).rows.size()
         << " rows\n";
   }
@@ -58,10 +59,6 @@ std::vector<MethodResults> pair_suite(const Suite& s) {
       // The file name only: the report is committed, the results folder's path is local.
       r.missing = "no results file " + s.name + "-" + m.method + ".csv";
     } else {
-      if (it->second.method != m.method) {
-        throw std::runtime_error(it->second.source.string() + ": holds method '" +
-                                 it->second.method + "', not " + m.method);
-      }
       r.pairs = pair_with_baseline(it->second, *s.idm);
     }
     out.push_back(std::move(r));
@@ -102,11 +99,12 @@ std::vector<NoisySafety> noisy_safety(const fs::path& dir, const ResultsFile& id
       throw std::runtime_error(e.path().string() +
                                ": a file of noisy/ is named paper-METHOD-sigma2-LEVEL.csv");
     }
-    ResultsFile results = read_results(e.path());
-    if (results.method != m[1].str()) {
-      throw std::runtime_error(e.path().string() + ": holds method '" + results.method +
-                               "' but is named for '" + m[1].str() + "'");
+    const auto& known = table1_methods();
+    if (std::none_of(known.begin(), known.end(), [&](const auto& k) { return k.method == m[1]; })) {
+      throw std::runtime_error(e.path().string() + ": '" + m[1].str() +
+                               "' is none of Table 1's methods");
     }
+    ResultsFile results = read_results(e.path(), m[1].str());
     pair_with_baseline(results, idm);  // throws unless it covers the whole suite, as IDM does
     log << "eco-report: " << e.path().string() << ": " << results.rows.size() << " rows\n";
     const double level = std::stod(m[2].str());
@@ -118,11 +116,6 @@ std::vector<NoisySafety> noisy_safety(const fs::path& dir, const ResultsFile& id
     for (const auto& m : table1_methods()) {
       const auto it = methods.find(m.method);
       if (it != methods.end()) files.push_back({m.label, &it->second});
-    }
-    if (files.size() != methods.size()) {
-      throw std::runtime_error(dir.string() +
-                               ": a file of noisy/ names a method that is none of "
-                               "Table 1's");
     }
     out.push_back(
         {level_text.at(level), safety_rows("paper:sigma2=" + level_text.at(level), files)});

@@ -102,4 +102,13 @@ ResultsFile read_results(const std::filesystem::path& file) {
   return out;
 }
 
+ResultsFile read_results(const std::filesystem::path& file, const std::string& method) {
+  ResultsFile out = read_results(file);
+  if (out.method != method) {
+    throw std::runtime_error(file.string() + ": holds method '" + out.method +
+                             "' but is named for '" + method + "'");
+  }
+  return out;
+}
+
 }  // namespace eco::report

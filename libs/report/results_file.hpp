@@ -42,4 +42,7 @@ struct ResultsFile {
 // column, rows of several methods, a scenario and seed twice, no rows at all.
 ResultsFile read_results(const std::filesystem::path& file);
 
+// The same, for a file named for `method`: throws unless it holds that method's results.
+ResultsFile read_results(const std::filesystem::path& file, const std::string& method);
+
 }  // namespace eco::report

@@ -261,5 +261,13 @@ TEST(ReportInput, RefusesACountThatIsNoCount) {
             std::string::npos);
 }
 
+TEST(ReportInput, RefusesAFileNamedForAnotherMethod) {
+  const auto file = write_results("mrtl.csv", "nominal", {{"s1", 0.2, 100, 10, 1000}});
+  EXPECT_EQ(read_results(file, "nominal").method, "nominal");
+  const std::string e = error_of([&] { read_results(file, "mrtl"); });
+  EXPECT_NE(e.find("mrtl.csv: holds method 'nominal' but is named for 'mrtl'"), std::string::npos)
+      << e;
+}
+
 }  // namespace
 }  // namespace eco::report
