@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every number and figure of the results report from scratch: scenario suites →
-# evaluation of every method on them → noise sweeps → eco-report. Run through
+# evaluation of every method on them → noise sweeps → safety over the paper suite under the
+# strongest control noise → eco-report. Run through
 # `deploy/eco.sh report` (which installs and builds first); progress goes to stderr, the time of
 # each stage to $results/stages.csv, which the report's cost table shows.
 #

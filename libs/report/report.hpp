@@ -4,8 +4,9 @@
 // The results folder: `<suite>-<method>.csv` for the suites `paper` (its split column gives the
 // train and test sets) and `wide` (the out-of-range set), methods idm (required for `paper`),
 // mtl, nominal, mrtl (each optional: a missing one is reported as not evaluated); `noise/` with
-// the sweeps (report/noise_sweep.hpp); `stages.csv` (stage,wall_s) with the regeneration's
-// stage times, optional.
+// the sweeps (report/noise_sweep.hpp); `noisy/paper-<method>-sigma2-<level>.csv`, the whole
+// paper suite under that control noise, for its safety table; `stages.csv` (stage,wall_s) with
+// the regeneration's stage times, optional.
 #include <filesystem>
 #include <ostream>
 #include <string>
