@@ -90,8 +90,7 @@ std::vector<NoisySafety> noisy_safety(const fs::path& dir, const ResultsFile& id
   std::vector<NoisySafety> out;
   if (!fs::is_directory(dir)) return out;
   const std::regex name(R"(paper-([a-z]+)-sigma2-([0-9.]+)\.csv)");
-  std::map<double, std::map<std::string, ResultsFile>> by_level;  // σ² → method → results
-  std::map<double, std::string> level_text;
+  std::map<std::string, std::map<std::string, ResultsFile>> by_level;  // σ² → method → results
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string base = e.path().filename().string();
     std::smatch m;
@@ -107,9 +106,7 @@ std::vector<NoisySafety> noisy_safety(const fs::path& dir, const ResultsFile& id
     ResultsFile results = read_results(e.path(), m[1].str());
     pair_with_baseline(results, idm);  // throws unless it covers the whole suite, as IDM does
     log << "eco-report: " << e.path().string() << ": " << results.rows.size() << " rows\n";
-    const double level = std::stod(m[2].str());
-    level_text[level] = m[2].str();
-    by_level[level].emplace(m[1].str(), std::move(results));
+    by_level[m[2].str()].emplace(m[1].str(), std::move(results));
   }
   for (const auto& [level, methods] : by_level) {
     std::vector<LabelledResults> files;
@@ -117,8 +114,7 @@ std::vector<NoisySafety> noisy_safety(const fs::path& dir, const ResultsFile& id
       const auto it = methods.find(m.method);
       if (it != methods.end()) files.push_back({m.label, &it->second});
     }
-    out.push_back(
-        {level_text.at(level), safety_rows("paper:sigma2=" + level_text.at(level), files)});
+    out.push_back({level, safety_rows("paper:sigma2=" + level, files)});
   }
   return out;
 }
