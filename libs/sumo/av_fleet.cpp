@@ -68,8 +68,7 @@ namespace {
 // 4 no passing a red light.
 constexpr int kDriverModelSpeedMode = 31;
 // Without the safe speed (the safety layer keeps it) and without the comfort deceleration bound
-// (the layer may brake harder to keep it). Approaching a permissive green, where the AV may have
-// to yield to oncoming traffic, SUMO's safe speed stays on: it is where the yielding happens.
+// (the layer may brake harder to keep it).
 constexpr int kCommandedSpeedMode = 26;
 }  // namespace
 
@@ -94,15 +93,22 @@ std::vector<std::string> AvFleet::controllable() {
       set_speed_mode(id, kDriverModelSpeedMode);
       speed_mode_.erase(id);
       yielding_.erase(id);
+      gap_seeking_.erase(id);
       released_.insert(id);
       continue;
     }
-    // A permissive green ('g': yield to oncoming traffic) is SUMO's junction logic to keep, and
-    // so is a junction that a foe is crossing: SUMO's safe speed takes it for a leader at the
+    // A permissive green ('g': yield to oncoming traffic) is SUMO's gap acceptance to keep, and
+    // a junction that a foe is crossing its safe speed: it takes the foe for a leader at the
     // conflict point, which the AV's own layer, watching its lane only, does not see.
     const auto& signal = next.front();
-    if (signal.state == 'g' || (signal.dist <= junction_watch_m(vehicle.getSpeed(id)) &&
-                                foe_in_junction(signal.id, signal.tlIndex))) {
+    const bool permissive = signal.state == 'g';
+    if (permissive) {
+      gap_seeking_.insert(id);
+    } else {
+      gap_seeking_.erase(id);
+    }
+    if (!permissive && signal.dist <= junction_watch_m(vehicle.getSpeed(id)) &&
+        foe_in_junction(signal.id, signal.tlIndex)) {
       yielding_.insert(id);
     } else {
       yielding_.erase(id);
@@ -115,7 +121,7 @@ std::vector<std::string> AvFleet::controllable() {
 void AvFleet::apply(const std::string& id, const control::Perception& perception,
                     std::optional<double> accel) {
   const auto& vehicle = api().vehicle;
-  if (!accel) {
+  if (!accel || gap_seeking_.contains(id)) {
     vehicle.setSpeed(id, -1.0);
     set_speed_mode(id, kDriverModelSpeedMode);
     return;

@@ -7,8 +7,12 @@
 // its leader and before a red stop line (control/safe_following.hpp); SUMO then applies it with its
 // other checks on (speed mode 26: the vehicle type's acceleration bound, right of way and no
 // passing a red light) and its own safe-speed check off, which would be the human drivers' IDM.
-// Approaching a permissive green (yield to oncoming traffic), or a junction that a foe is already
-// crossing, all of SUMO's checks stay on: its safe speed is where the junction's yielding lives.
+// Near a junction that a foe is already crossing, all of SUMO's checks stay on: its safe speed is
+// where the junction's yielding lives. Approaching a permissive green (yield to oncoming traffic)
+// the AV is left to SUMO's driver model altogether, command ignored: whether a gap in the oncoming
+// stream is wide enough is SUMO's gap acceptance to judge, as for the human drivers. A commanded
+// speed there, even with every check on, let an AV creep to its line and start across in the
+// last half second of the green in front of an oncoming car (a0257-p100 of the paper suite).
 // Commands SUMO still changes are counted as limited. A vehicle left to its driver model gets all
 // checks back, and brakes no harder than the layer's comfortable deceleration: the fleet sets it
 // as the AV type's emergency deceleration (SUMO's IDM would stop at up to 9 m/s² at a yellow
@@ -41,7 +45,8 @@ class AvFleet {
   AvFleet(std::string av_type, double step_s, control::SafeFollowing safety);
   // The AVs with a signal ahead, in SUMO's vehicle order.
   std::vector<std::string> controllable();
-  // Applies one decision: an acceleration, or none for SUMO's driver model this step. With
+  // Applies one decision: an acceleration, or none for SUMO's driver model this step (and so is
+  // any approaching a permissive green, see above). With
   // control noise set, every commanded acceleration passes through it here, the one place where
   // a command becomes a speed; a step left to SUMO's driver model gets none. `perception`: what
   // the vehicle perceived this step, for its safety layer.
@@ -59,9 +64,10 @@ class AvFleet {
   control::SafeFollowing safety_;
   bool took_over_ = false;  // the AV type's braking bounded for this simulation
   std::set<std::string> released_;
-  // Left to all of SUMO's checks this step: approaching a permissive green, or a junction a foe
-  // is crossing.
+  // Left to all of SUMO's checks this step: near a junction a foe is crossing.
   std::set<std::string> yielding_;
+  // Left to SUMO's driver model this step, whatever commanded: approaching a permissive green.
+  std::set<std::string> gap_seeking_;
   double junction_watch_m(double speed_m_s) const;
   bool foe_in_junction(const std::string& tls_id, int link_index);
   // Per signal and link index: the internal lanes crossing or merging with the link's own.

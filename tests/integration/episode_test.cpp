@@ -485,6 +485,38 @@ class DriverModel final : public control::Policy {
   }
 };
 
+// A permissive green for v ('g': yield), the crossing road's green for f, whose path v's crosses:
+// whether f leaves a gap wide enough is SUMO's gap acceptance to judge. An AV commanded flat out
+// there drives exactly the trajectory of one left to SUMO's driver model, and nobody collides.
+TEST(Safety, AnAvAtAPermissiveGreenIsLeftToTheDriverModel) {
+  auto cross = crossroads("permissive", 28, 200, 'g', 'G');
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  auto& spec = cross.spec;
+  std::vector<std::pair<std::string, double>> trajectory;  // v's lane and position per step
+  spec.on_step = [&, signals = spec.on_step] {
+    signals();
+    if (in_network("v")) {
+      trajectory.emplace_back(libsumo::Vehicle::getLaneID("v"),
+                              libsumo::Vehicle::getLanePosition("v"));
+    }
+    return true;
+  };
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  DriverModel model;
+  sumo::PolicyController left_alone(model, "av", 0.5, control::SafeFollowing{});
+  const auto uncommanded = runner.run(spec, &left_alone);
+  const auto driven = trajectory;
+  trajectory.clear();
+  const auto flat_out = run_commanded(spec, kFlatOut_m_s2);
+  EXPECT_GT(flat_out.commands, 10);
+  EXPECT_EQ(uncommanded.collisions, 0);
+  EXPECT_EQ(flat_out.result.collisions, 0);
+  ASSERT_FALSE(driven.empty());
+  EXPECT_EQ(trajectory, driven);
+  fs::remove_all(cross.dir);
+}
+
 // The light turns yellow, then red, as v (10 m/s) comes within 15 m of the stop line: still room
 // to stop braking at 4.5 m/s² (11 m), so SUMO's drivers stop; its IDM does so at up to its
 // emergency deceleration (9 m/s²). An AV left to that IDM brakes no harder than the AVs plan to.
