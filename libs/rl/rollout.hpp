@@ -59,8 +59,8 @@ class RolloutCollector final : public sumo::AvController {
   struct Pending {
     std::string vehicle_id;
     double speed_before = 0.0;
-    // The driver model drove this step (MRTL's IDM mode): its reward accrues to the AV's last
-    // action, whose consequence it is.
+    // The driver model drove this step (MRTL's IDM mode, a permissive green): its reward accrues
+    // to the AV's last action, whose consequence it is.
     bool driver_model = false;
   };
   void close(const std::string& vehicle_id, learn::SegmentEnd end,

@@ -52,6 +52,11 @@ class AvFleet {
   // the vehicle perceived this step, for its safety layer.
   void apply(const std::string& vehicle_id, const control::Perception& perception,
              std::optional<double> accel_m_s2);
+  // Whether apply() leaves the AV to SUMO's driver model this step whatever it is commanded
+  // (approaching a permissive green): a command then has no consequence.
+  bool ignores_commands(const std::string& vehicle_id) const {
+    return gap_seeking_.contains(vehicle_id);
+  }
   void set_control_noise(control::ControlNoise noise) { noise_.emplace(std::move(noise)); }
   // After the step: counts the commands SUMO's safety checks did not deliver as commanded.
   void settle();

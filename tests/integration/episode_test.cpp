@@ -13,6 +13,9 @@
 #include "common/process.hpp"
 #include "emissions/fleet_emissions.hpp"
 #include "emissions/model_location.hpp"
+#include "learn/ppo_trainer.hpp"
+#include "rl/observation.hpp"
+#include "rl/rollout.hpp"
 #include "scenario/catalog.hpp"
 #include "scenario/generator.hpp"
 #include "scenario/suite.hpp"
@@ -515,6 +518,30 @@ TEST(Safety, AnAvAtAPermissiveGreenIsLeftToTheDriverModel) {
   ASSERT_FALSE(driven.empty());
   EXPECT_EQ(trajectory, driven);
   fs::remove_all(cross.dir);
+}
+
+// In training, too: an MTL actor's AV approaching a permissive green all the way to the junction
+// takes no decision there (its action would have no consequence), and one approaching a
+// protected green decides every step.
+TEST(Safety, ARolloutRecordsNoActionAtAPermissiveGreen) {
+  learn::PpoConfig ppo;
+  ppo.actor_hidden = {8};
+  const rl::Actor actor(rl::PolicyKind::mtl, learn::make_actor(ppo, rl::kObservationSize, 1),
+                        learn::ObservationNormalizer(rl::kObservationSize),
+                        control::NominalParams{});
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  std::map<char, long> decisions;
+  for (const char state : {'g', 'G'}) {
+    auto cross = crossroads(std::string("rollout_") + state, 28, 200, state, 'r');
+    ASSERT_FALSE(::testing::Test::HasFailure());
+    rl::RolloutCollector collector(actor, rl::RewardWeights{}, "av", 0.5, emissions, 1);
+    runner.run(cross.spec, &collector);
+    decisions[state] = collector.decisions();
+    fs::remove_all(cross.dir);
+  }
+  EXPECT_EQ(decisions['g'], 0);
+  EXPECT_GT(decisions['G'], 10);
 }
 
 // The light turns yellow, then red, as v (10 m/s) comes within 15 m of the stop line: still room
