@@ -70,6 +70,14 @@ constexpr int kDriverModelSpeedMode = 31;
 // Without the safe speed (the safety layer keeps it) and without the comfort deceleration bound
 // (the layer may brake harder to keep it).
 constexpr int kCommandedSpeedMode = 26;
+
+void mark(std::set<std::string>& set, const std::string& id, bool member) {
+  if (member) {
+    set.insert(id);
+  } else {
+    set.erase(id);
+  }
+}
 }  // namespace
 
 AvFleet::AvFleet(std::string av_type, double step_s, control::SafeFollowing safety)
@@ -102,17 +110,10 @@ std::vector<std::string> AvFleet::controllable() {
     // conflict point, which the AV's own layer, watching its lane only, does not see.
     const auto& signal = next.front();
     const bool permissive = signal.state == 'g';
-    if (permissive) {
-      gap_seeking_.insert(id);
-    } else {
-      gap_seeking_.erase(id);
-    }
-    if (!permissive && signal.dist <= junction_watch_m(vehicle.getSpeed(id)) &&
-        foe_in_junction(signal.id, signal.tlIndex)) {
-      yielding_.insert(id);
-    } else {
-      yielding_.erase(id);
-    }
+    mark(gap_seeking_, id, permissive);
+    mark(yielding_, id,
+         !permissive && signal.dist <= junction_watch_m(vehicle.getSpeed(id)) &&
+             foe_in_junction(signal.id, signal.tlIndex));
     out.push_back(id);
   }
   return out;

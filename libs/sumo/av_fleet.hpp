@@ -45,8 +45,8 @@ class AvFleet {
   AvFleet(std::string av_type, double step_s, control::SafeFollowing safety);
   // The AVs with a signal ahead, in SUMO's vehicle order.
   std::vector<std::string> controllable();
-  // Applies one decision: an acceleration, or none for SUMO's driver model this step (and so is
-  // any approaching a permissive green, see above). With
+  // Applies one decision: an acceleration, or none for SUMO's driver model this step (an AV
+  // approaching a permissive green gets the driver model whatever it is commanded). With
   // control noise set, every commanded acceleration passes through it here, the one place where
   // a command becomes a speed; a step left to SUMO's driver model gets none. `perception`: what
   // the vehicle perceived this step, for its safety layer.
