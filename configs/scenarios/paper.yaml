@@ -29,7 +29,7 @@ signal:
   protected_left_green_s: 7
   min_side_green_s: 5
 
-human_driver:               # SUMO's IDM; SUMO's defaults
+human_driver:               # SUMO's IDM; SUMO's defaults but where noted
   accel_m_s2: 2.6
   decel_m_s2: 4.5
   emergency_decel_m_s2: 4.5  # SUMO: 9; no harder than the evaluation's emergency limit (README)
@@ -38,3 +38,4 @@ human_driver:               # SUMO's IDM; SUMO's defaults
   delta: 4
   length_m: 5.0
   speed_factor_dev: 0.1
+  stepping_s: 0.1            # SUMO: 0.25; finer so no driver overshoots a closed stop line (README)

@@ -38,9 +38,10 @@ std::string vtype(const char* id, const DriverModel& d, const char* color) {
   std::snprintf(buffer, sizeof buffer,
                 "    <vType id=\"%s\" vClass=\"passenger\" carFollowModel=\"IDM\" accel=\"%.3f\" "
                 "decel=\"%.3f\" emergencyDecel=\"%.3f\" tau=\"%.3f\" minGap=\"%.3f\" "
-                "delta=\"%.3f\" length=\"%.3f\" sigma=\"0\" speedDev=\"0\" color=\"%s\"/>\n",
+                "delta=\"%.3f\" stepping=\"%.3f\" length=\"%.3f\" sigma=\"0\" speedDev=\"0\" "
+                "color=\"%s\"/>\n",
                 id, d.accel_m_s2, d.decel_m_s2, d.emergency_decel_m_s2, d.tau_s, d.min_gap_m,
-                d.delta, d.length_m, color);
+                d.delta, d.stepping_s, d.length_m, color);
   return buffer;
 }
 

@@ -141,6 +141,7 @@ SuiteConfig load_suite(const std::filesystem::path& file) {
   h.delta = human.number_or("delta", {1, 10}, h.delta);
   h.length_m = human.number_or("length_m", {1, 30}, h.length_m);
   h.speed_factor_dev = human.number_or("speed_factor_dev", {0, 0.5}, h.speed_factor_dev);
+  h.stepping_s = human.number_or("stepping_s", {0.01, 1}, h.stepping_s);
   human.reject_unknown_keys();
 
   root.reject_unknown_keys();

@@ -42,6 +42,11 @@ struct DriverModel {
   double delta = 4.0;
   double length_m = 5.0;
   double speed_factor_dev = 0.1;  // humans' desired speed = limit × N(1, dev), cut to ±2 dev
+  // SUMO's IDM integrates its acceleration in sub-steps of this length within each simulation
+  // step (SUMO's default 0.25 s). Coarse sub-steps let a driver stopping within centimetres of
+  // a closed stop line brake to standstill in one sub-step and pull away in the next, ending
+  // the step past the line (README, Results: Collisions).
+  double stepping_s = 0.25;
 };
 
 struct SignalSettings {

@@ -85,6 +85,9 @@ TEST(Suite, InconsistentValuesAreRefused) {
             std::string::npos);
   EXPECT_NE(load_error("penetrations: [0.2, 1.0]", "penetrations: [0.2, 1.5]").find("[0, 1]"),
             std::string::npos);
+  const auto m = load_error("stepping_s: 0.1", "stepping_s: 0");
+  EXPECT_NE(m.find("human_driver.stepping_s"), std::string::npos) << m;
+  EXPECT_NE(m.find("[0.01, 1]"), std::string::npos) << m;
 }
 
 TEST(Sampling, EveryApproachLiesInTheContextRanges) {
@@ -275,6 +278,23 @@ TEST(Routes, DeterministicCommonRandomNumbers) {
     }
   }
   EXPECT_NEAR(static_cast<double>(avs20) / approach, 0.2, 0.06);
+}
+
+// Humans and AVs share the suite's IDM, its sub-step length included, so that an AV left to
+// SUMO drives exactly as a human would.
+TEST(Routes, BothVehicleTypesCarryTheSuitesIdm) {
+  const SuiteConfig s = load_suite(kPaperSuite);
+  ASSERT_DOUBLE_EQ(s.human.stepping_s, 0.1);
+  const ApproachContext c = sample_approach(s, 3);
+  const std::string xml = routes_xml(c, design_intersection(c, s), s, 0.2, 0);
+  static const std::regex re("<vType id=\"([^\"]+)\"[^>]* stepping=\"([^\"]+)\"");
+  std::set<std::string> types;
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), re); it != std::sregex_iterator();
+       ++it) {
+    types.insert((*it)[1]);
+    EXPECT_EQ((*it)[2], "0.100") << (*it)[1];
+  }
+  EXPECT_EQ(types, (std::set<std::string>{kHumanType, kAvType}));
 }
 
 TEST(Routes, ArrivalRateMatchesInflow) {
