@@ -26,6 +26,7 @@ demand:
 network:
   side_length_m: 150
   side_speed_limit_m_s: 13.89
+  stop_offset_m: 1.0         # stop lines 1 m short of the junction: SUMO's IDM may overshoot a line (README)
 
 signal:
   yellow_s: 3
@@ -33,7 +34,7 @@ signal:
   protected_left_green_s: 7
   min_side_green_s: 5
 
-human_driver:               # SUMO's IDM; SUMO's defaults but where noted
+human_driver:               # SUMO's IDM; SUMO's defaults
   accel_m_s2: 2.6
   decel_m_s2: 4.5
   emergency_decel_m_s2: 4.5  # SUMO: 9; no harder than the evaluation's emergency limit (README)
@@ -42,4 +43,4 @@ human_driver:               # SUMO's IDM; SUMO's defaults but where noted
   delta: 4
   length_m: 5.0
   speed_factor_dev: 0.1
-  stepping_s: 0.1            # SUMO: 0.25; finer so no driver overshoots a closed stop line (README)
+  stepping_s: 0.25

@@ -90,6 +90,10 @@ EvalRow ScenarioEvaluator::evaluate(const scenario::ScenarioEntry& entry, int se
   spec.timing = t;
   spec.emergency_decel_m_s2 = config_.emergency_decel_m_s2;
   spec.av_type = scenario::kAvType;
+  if (!sumo_output_root_.empty()) {
+    spec.sumo_output_dir = sumo_output_root_ / (entry.scenario_id + "-s" + std::to_string(seed));
+    std::filesystem::create_directories(spec.sumo_output_dir);
+  }
   sumo::EpisodeRunner runner(simulation_, emissions_);
   std::unique_ptr<control::Policy> policy;
   if (method_ == "nominal") policy = std::make_unique<control::NominalPolicy>(config_.nominal);

@@ -35,6 +35,10 @@ class ScenarioEvaluator {
   // beside the catalog, into a temporary file removed afterwards.
   EvalRow evaluate(const scenario::ScenarioEntry& entry, int seed);
 
+  // From now on every episode also keeps SUMO's own outputs (see EpisodeSpec::sumo_output_dir)
+  // in `root`/<scenario_id>-s<seed>/.
+  void keep_sumo_outputs(const std::filesystem::path& root) { sumo_output_root_ = root; }
+
  private:
   std::filesystem::path route_file_for(const scenario::ScenarioEntry& entry, int seed);
 
@@ -45,6 +49,7 @@ class ScenarioEvaluator {
   std::uint32_t policy_version_ = 0;
   std::optional<scenario::SuiteConfig> suite_;
   std::filesystem::path scratch_dir_;
+  std::filesystem::path sumo_output_root_;
   emissions::FleetEmissions emissions_;
   sumo::Simulation simulation_;
 };

@@ -11,7 +11,7 @@
 namespace eco::sumo {
 namespace {
 
-// An approach vehicle while it is in the network.
+// FNV-1a over raw bytes: the trajectory digest.
 void mix(std::uint64_t& h, const void* data, std::size_t n) {
   const auto* bytes = static_cast<const unsigned char*>(data);
   for (std::size_t i = 0; i < n; ++i) {
@@ -20,6 +20,7 @@ void mix(std::uint64_t& h, const void* data, std::size_t n) {
   }
 }
 
+// An approach vehicle while it is in the network.
 struct Tracked {
   std::string id;
   std::size_t emission_group;  // index into the per-vehicle-type batches
@@ -51,6 +52,14 @@ std::vector<std::string> episode_options(const EpisodeSpec& spec) {
                                       "true"};
   const auto fixed = scenario::episode_sumo_options(spec.timing.step_s);
   options.insert(options.end(), fixed.begin(), fixed.end());
+  if (!spec.sumo_output_dir.empty()) {
+    const auto& dir = spec.sumo_output_dir;
+    // SUMO's default of 2 decimals hides the centimetres a trace is usually about.
+    options.insert(options.end(),
+                   {"--precision", "6", "--collision-output", (dir / "collisions.xml").string(),
+                    "--fcd-output", (dir / "fcd.xml").string(), "--fcd-output.acceleration", "true",
+                    "--link-output", (dir / "links.xml").string()});
+  }
   return options;
 }
 

@@ -33,6 +33,9 @@ struct EpisodeSpec {
   double emergency_decel_m_s2 = 4.5;
   // The AVs' SUMO vehicle type, for the safety counts kept apart for AVs; empty: none.
   std::string av_type;
+  // Non-empty: SUMO also writes its own collision, FCD and link outputs of the episode into this
+  // existing folder, at full precision, for tracing what happened (they do not change the run).
+  std::filesystem::path sumo_output_dir;
 };
 
 // Acts on the AVs before each measured step; the IDM baseline has none and leaves them to SUMO.

@@ -29,6 +29,7 @@ struct Options {
   std::string config = ECO_DEFAULT_EVAL_CONFIG;
   std::string out;
   std::string transport = "inprocess";
+  std::string sumo_outputs;            // folder for SUMO's own outputs per episode; empty: none
   std::vector<std::string> overrides;  // --set KEY=VALUE on the evaluation config
   int jobs = 1;
   int seeds = 1;
@@ -52,6 +53,7 @@ std::vector<eco::scenario::ScenarioEntry> select(const Options& o,
 int run_worker(const Options& o, const std::vector<eco::scenario::ScenarioEntry>& scenarios) {
   const auto config = eco::eval::load_eval_config(o.config, o.overrides);
   eco::eval::ScenarioEvaluator evaluator(config, o.catalog, o.method, o.policy);
+  if (!o.sumo_outputs.empty()) evaluator.keep_sumo_outputs(o.sumo_outputs);
   return eco::eval::serve_worker([&](const eco::eval::Task& task) {
     if (task.scenario >= scenarios.size()) throw std::out_of_range("no such scenario index");
     return eco::csv::join_row(
@@ -120,6 +122,10 @@ int run_parent(const Options& o, const std::vector<eco::scenario::ScenarioEntry>
         "control_noise and spat_impairments apply to the in-process evaluation; through DDS, "
         "impair SPaT with eco-spat's own `impairments:`");
   }
+  if (o.transport == "dds" && !o.sumo_outputs.empty()) {
+    throw std::invalid_argument(
+        "--sumo-outputs applies to the in-process evaluation, where eco-eval runs SUMO itself");
+  }
   eco::eval::ScenarioEvaluator(config, o.catalog, o.method, o.policy);
   const auto out_dir = std::filesystem::absolute(o.out).parent_path();
   std::filesystem::create_directories(out_dir);
@@ -138,6 +144,10 @@ int run_parent(const Options& o, const std::vector<eco::scenario::ScenarioEntry>
   if (!o.filter.empty()) worker.insert(worker.end(), {"--filter", o.filter});
   if (!o.policy.empty()) worker.insert(worker.end(), {"--policy", o.policy});
   for (const auto& set : o.overrides) worker.insert(worker.end(), {"--set", set});
+  if (!o.sumo_outputs.empty()) {
+    worker.insert(worker.end(),
+                  {"--sumo-outputs", std::filesystem::absolute(o.sumo_outputs).string()});
+  }
 
   const auto start = std::chrono::steady_clock::now();
   std::map<std::pair<std::size_t, int>, std::string> payloads;
@@ -207,6 +217,10 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", o.seeds, "Episodes per scenario, seeds 0..K-1")
       ->check(CLI::Range(1, 1000));
   app.add_option("--out", o.out, "Results CSV, one row per scenario and seed");
+  app.add_option("--sumo-outputs", o.sumo_outputs,
+                 "Also keep SUMO's own collision, FCD and link outputs of every episode, at full "
+                 "precision, in DIR/<scenario_id>-s<seed>/ (for tracing a few scenarios: tens of "
+                 "MB per episode)");
   app.add_flag("--quiet", o.quiet, "No progress bar");
   app.add_flag("--worker", o.worker, "Internal: serve tasks from a parent eco-eval")->group("");
   CLI11_PARSE(app, argc, argv);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # End to end from the command line: generate a 3-scenario suite, evaluate IDM on it in worker
-# processes, and check determinism, up-to-date skipping and the refusal of bad input.
+# processes, and check determinism, up-to-date skipping, SUMO's own outputs kept for tracing and
+# the refusal of bad input.
 set -euo pipefail
 bin="$1"
 src="$2"
@@ -58,6 +59,18 @@ diff "$work/r1.cut" "$work/r2.cut" || fail "evaluation is not deterministic"
 [ "$(cut -d, -f1-27 "$work/r3.csv" | sed -n 2p)" = "$(sed -n 2p "$work/r1.cut")" ] || fail "seed 0 differs"
 [ "$(cut -d, -f15 "$work/r3.csv" | sed -n 2p)" != "$(cut -d, -f15 "$work/r3.csv" | sed -n 3p)" ] || fail "seed 1 equals seed 0"
 
+# SUMO's own outputs for tracing, per episode and at full precision; they change no result.
+"$eval_" --catalog "$work/a/catalog.csv" --method idm --filter "approach_id=a0001" \
+  --config "$config" --sumo-outputs "$work/trace" --out "$work/r4.csv" --quiet >/dev/null
+[ "$(cut -d, -f1-27 "$work/r4.csv" | sed -n 2p)" = "$(sed -n 2p "$work/r1.cut")" ] \
+  || fail "SUMO's outputs changed the results"
+trace="$work/trace/$(cut -d, -f1 "$work/r4.csv" | sed -n 2p)-s0"
+grep -q "</collisions>" "$trace/collisions.xml" || fail "no complete collision output"
+grep -q "</fcd-export>" "$trace/fcd.xml" || fail "no complete FCD output"
+grep -Eq '<vehicle id="W[^"]*" x="[0-9]+\.[0-9]{6}".* acceleration=' "$trace/fcd.xml" \
+  || fail "FCD output lacks approach vehicles at full precision with accelerations"
+grep -q "<link " "$trace/links.xml" || fail "no link output"
+
 # Bad input: clear error, non-zero exit, nothing half-written.
 expect_error() {  # expected-text command...
   local want="$1"; shift
@@ -73,5 +86,7 @@ expect_error "filter column 'colour'" "$eval_" --catalog "$work/a/catalog.csv" -
 expect_error "no scenario of the catalog matches" "$eval_" --catalog "$work/a/catalog.csv" --filter "lanes>9" --out "$work/x.csv"
 printf 'scenario_id,approach_id\nx,y\n' > "$work/cat.csv"
 expect_error "missing column" "$eval_" --catalog "$work/cat.csv" --out "$work/x.csv"
+expect_error "applies to the in-process evaluation" "$eval_" --catalog "$work/a/catalog.csv" \
+  --transport dds --sumo-outputs "$work/t" --out "$work/x.csv"
 [ ! -e "$work/x.csv" ] || fail "a refused evaluation wrote results"
 echo "cli end-to-end: all checks passed"

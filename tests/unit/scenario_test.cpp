@@ -85,7 +85,7 @@ TEST(Suite, InconsistentValuesAreRefused) {
             std::string::npos);
   EXPECT_NE(load_error("penetrations: [0.2, 1.0]", "penetrations: [0.2, 1.5]").find("[0, 1]"),
             std::string::npos);
-  const auto m = load_error("stepping_s: 0.1", "stepping_s: 0");
+  const auto m = load_error("stepping_s: 0.25", "stepping_s: 0");
   EXPECT_NE(m.find("human_driver.stepping_s"), std::string::npos) << m;
   EXPECT_NE(m.find("[0.01, 1]"), std::string::npos) << m;
 }
@@ -240,6 +240,22 @@ TEST(Intersection, SideStreetsTurnRightOrGoStraight) {
   }
 }
 
+TEST(Intersection, IncomingLanesStopShortOfTheJunction) {
+  const SuiteConfig s = load_suite(kPaperSuite);
+  ASSERT_DOUBLE_EQ(s.stop_offset_m, 1.0);
+  const std::string xml = edges_xml(design_intersection(example_approach(1), s));
+  static const std::regex re("<edge id=\"([^\"]+)\"[^>]*>\\s*<stopOffset value=\"([^\"]+)\"/>");
+  std::set<std::string> offset;
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), re); it != std::sregex_iterator();
+       ++it) {
+    offset.insert((*it)[1]);
+    EXPECT_EQ((*it)[2], "1.00");
+  }
+  EXPECT_EQ(offset, (std::set<std::string>{"W_in", "E_in", "N_in", "S_in"})) << xml;
+  EXPECT_NE(load_error("stop_offset_m: 1.0", "stop_offset_m: -1").find("network.stop_offset_m"),
+            std::string::npos);
+}
+
 struct Vehicle {
   std::string id, type, depart;
 };
@@ -284,7 +300,7 @@ TEST(Routes, DeterministicCommonRandomNumbers) {
 // SUMO drives exactly as a human would.
 TEST(Routes, BothVehicleTypesCarryTheSuitesIdm) {
   const SuiteConfig s = load_suite(kPaperSuite);
-  ASSERT_DOUBLE_EQ(s.human.stepping_s, 0.1);
+  ASSERT_DOUBLE_EQ(s.human.stepping_s, 0.25);
   const ApproachContext c = sample_approach(s, 3);
   const std::string xml = routes_xml(c, design_intersection(c, s), s, 0.2, 0);
   static const std::regex re("<vType id=\"([^\"]+)\"[^>]* stepping=\"([^\"]+)\"");
@@ -292,7 +308,7 @@ TEST(Routes, BothVehicleTypesCarryTheSuitesIdm) {
   for (auto it = std::sregex_iterator(xml.begin(), xml.end(), re); it != std::sregex_iterator();
        ++it) {
     types.insert((*it)[1]);
-    EXPECT_EQ((*it)[2], "0.100") << (*it)[1];
+    EXPECT_EQ((*it)[2], "0.250") << (*it)[1];
   }
   EXPECT_EQ(types, (std::set<std::string>{kHumanType, kAvType}));
 }
