@@ -22,7 +22,6 @@ demand:
 network:
   side_length_m: 150
   side_speed_limit_m_s: 13.89
-  stop_offset_m: 1.0         # stop lines 1 m short of the junction: SUMO's IDM may overshoot a line (README)
 
 signal:
   yellow_s: 3

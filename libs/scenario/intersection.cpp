@@ -112,7 +112,6 @@ Intersection design_intersection(const ApproachContext& c, const SuiteConfig& su
     return leg;
   };
   x.legs = {arterial("W"), side("N"), arterial("E"), side("S")};
-  x.stop_offset_m = suite.stop_offset_m;
   for (const auto& leg : x.legs) add_links(x, leg);
 
   // The approach's through movement sees green_s, yellow_s, then red_s: the red holds the
@@ -160,14 +159,11 @@ std::string edges_xml(const Intersection& x) {
     // few metres to the junction shape otherwise.
     const std::string common = "\" numLanes=\"" + std::to_string(leg.lanes()) + "\" speed=\"" +
                                fmt(leg.speed_limit_m_s) + "\" length=\"" + fmt(leg.length_m) +
-                               "\" priority=\"" + (leg.arterial ? "2" : "1") + "\"";
+                               "\" priority=\"" + (leg.arterial ? "2" : "1") + "\"/>\n";
     out += "    <edge id=\"" + leg.in_edge + "\" from=\"" + leg.name + "\" to=\"" + kJunctionId +
            common;
-    out += x.stop_offset_m > 0.0
-               ? ">\n        <stopOffset value=\"" + fmt(x.stop_offset_m) + "\"/>\n    </edge>\n"
-               : "/>\n";
     out += "    <edge id=\"" + leg.out_edge + "\" from=\"" + kJunctionId + "\" to=\"" + leg.name +
-           common + "/>\n";
+           common;
   }
   return out + "</edges>\n";
 }

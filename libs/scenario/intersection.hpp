@@ -52,7 +52,6 @@ struct Intersection {
   std::vector<Leg> legs;
   std::vector<Link> links;
   std::vector<Phase> phases;
-  double stop_offset_m = 0.0;  // of every incoming lane's stop line, see SuiteConfig
   double cycle_s() const;
 };
 

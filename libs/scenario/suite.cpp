@@ -108,7 +108,6 @@ SuiteConfig load_suite(const std::filesystem::path& file) {
   suite.side_length_m = network.number_or("side_length_m", {20, 2000}, suite.side_length_m);
   suite.side_speed_limit_m_s =
       network.number_or("side_speed_limit_m_s", {1, 40}, suite.side_speed_limit_m_s);
-  suite.stop_offset_m = network.number_or("stop_offset_m", {0, 10}, suite.stop_offset_m);
   network.reject_unknown_keys();
 
   const Section signal = root.section_or_empty("signal");

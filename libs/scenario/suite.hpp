@@ -65,12 +65,6 @@ struct SuiteConfig {
   double side_inflow_veh_h = 300.0;  // per lane, on each of the two side streets
   double side_length_m = 150.0;
   double side_speed_limit_m_s = 13.89;
-  // Every incoming lane's stop line is set back this far from the junction's edge (SUMO's
-  // stopOffset). SUMO 1.15's IDM may end a step up to a few decimetres past a line it is
-  // stopping at (its speed integrated in sub-steps, the last of which can pull away from rest);
-  // short of the junction, such a driver just stops, where past its edge it was in the junction
-  // and went on in front of crossing traffic.
-  double stop_offset_m = 0.0;
   double demand_duration_s = 1100.0;  // arrivals are generated over [0, demand_duration_s)
   SignalSettings signal;
   DriverModel human;

@@ -131,43 +131,6 @@ TEST(Junction, PermissiveLeftTurnersWaitAtTheStopLine) {
   fs::remove_all(dir);
 }
 
-// Every incoming lane's stop line lies `stop_offset_m` short of the junction, where SUMO's drivers
-// wait for a red: SUMO's IDM may end a step a few decimetres past the line (0.28 m here), and the
-// margin keeps such a driver out of the junction.
-TEST(Junction, DriversStopShortOfTheJunction) {
-  scenario::SuiteConfig suite = scenario::load_suite(kSource / "configs/scenarios/paper.yaml");
-  ASSERT_GT(suite.stop_offset_m, 0.0);
-  const auto dir = temp_dir("stop_offset");
-  scenario::GenerateOptions options;
-  options.out_dir = dir;
-  options.limit = 3;
-  options.progress = false;
-  const auto report = scenario::generate_suite(suite, options);
-  const auto& e = report.scenarios.front();
-  simulation().load({"--net-file", e.net_file.string(), "--route-files", e.route_file.string(),
-                     "--step-length", "0.5", "--end", "400", "--no-step-log", "true",
-                     "--no-warnings", "true", "--xml-validation", "never"});
-  int waiting = 0;
-  double closest_m = 1e9;  // of a waiting vehicle to the end of its lane
-  for (int k = 0; k < 600; ++k) {
-    libsumo::Simulation::step();
-    for (const auto& id : libsumo::Vehicle::getIDList()) {
-      const std::string lane = libsumo::Vehicle::getLaneID(id);
-      if (lane.starts_with(":") || lane.find("_in_") == std::string::npos) continue;
-      const auto next = libsumo::Vehicle::getNextTLS(id);
-      if (next.empty() || next.front().state != 'r' || libsumo::Vehicle::getSpeed(id) > 0.01)
-        continue;
-      ++waiting;
-      closest_m = std::min(closest_m,
-                           libsumo::Lane::getLength(lane) - libsumo::Vehicle::getLanePosition(id));
-    }
-  }
-  EXPECT_GT(waiting, 100) << e.scenario_id;
-  EXPECT_GT(closest_m, 0.0) << e.scenario_id;
-  EXPECT_LT(closest_m, suite.stop_offset_m + 0.5) << e.scenario_id;  // they do drive up to it
-  fs::remove_all(dir);
-}
-
 TEST(Episode, OneVehicleTripWorkedOutByHand) {
   // A 300 m road at 10 m/s and one human driving at exactly the limit (IDM keeps v = v0): it
   // departs at 30 s with its back on the start, so its front covers 295 m in 29.5 s; never

@@ -240,22 +240,6 @@ TEST(Intersection, SideStreetsTurnRightOrGoStraight) {
   }
 }
 
-TEST(Intersection, IncomingLanesStopShortOfTheJunction) {
-  const SuiteConfig s = load_suite(kPaperSuite);
-  ASSERT_DOUBLE_EQ(s.stop_offset_m, 1.0);
-  const std::string xml = edges_xml(design_intersection(example_approach(1), s));
-  static const std::regex re("<edge id=\"([^\"]+)\"[^>]*>\\s*<stopOffset value=\"([^\"]+)\"/>");
-  std::set<std::string> offset;
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), re); it != std::sregex_iterator();
-       ++it) {
-    offset.insert((*it)[1]);
-    EXPECT_EQ((*it)[2], "1.00");
-  }
-  EXPECT_EQ(offset, (std::set<std::string>{"W_in", "E_in", "N_in", "S_in"})) << xml;
-  EXPECT_NE(load_error("stop_offset_m: 1.0", "stop_offset_m: -1").find("network.stop_offset_m"),
-            std::string::npos);
-}
-
 struct Vehicle {
   std::string id, type, depart;
 };
