@@ -39,6 +39,11 @@ void PolicyController::before_step(double /*time_s*/) {
   const auto spat = spat_link_ ? spat_link_->received() : lights_.spat(tick_++);
   const double now = api().simulation.getTime();
   for (const auto& id : ids) {
+    // A command would have no consequence: nothing to decide.
+    if (fleet_.ignores_commands(id)) {
+      fleet_.apply(id, {}, std::nullopt);
+      continue;
+    }
     const control::Perception p = perceive_with_spat(id, spat, now);
     fleet_.apply(id, p, policy_.acceleration(p));
     ++commands_;

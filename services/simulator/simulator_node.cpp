@@ -134,7 +134,7 @@ void DdsLockstep::publish_maps() {
 void DdsLockstep::publish_signals() {
   if (open_ && open_->tick == tick_) return;
   const double now = sumo::api().simulation.getTime();
-  open_ = OpenTick{tick_, {}, std::nullopt, std::nullopt};
+  open_ = OpenTick{tick_, {}, std::nullopt, std::nullopt, {}};
   for (const auto& [id, state] : lights_.states()) {
     open_->signals.push_back(v2x::to_message(state, tick_, now));
     signals_.write(open_->signals.back());
@@ -296,7 +296,14 @@ void DdsLockstep::open_tick() {
   policies_.update(commands_.matched());
   spat_service_.update(signals_.matched());
   std::vector<sumo::LocalPerception> avs;
-  for (const auto& id : fleet_.controllable()) avs.push_back(sumo::perceive(id));
+  std::vector<std::string> left_to_driver_model;
+  for (const auto& id : fleet_.controllable()) {
+    if (fleet_.ignores_commands(id)) {
+      left_to_driver_model.push_back(id);
+    } else {
+      avs.push_back(sumo::perceive(id));
+    }
+  }
   const double now = sumo::api().simulation.getTime();
   publish_tick(avs, now);
   // The tick's signals, joined into every AV's own perception while the policies decide: the
@@ -308,6 +315,7 @@ void DdsLockstep::open_tick() {
     if (frame != spat.end()) control::join_spat(a.perception, frame->second, a.signal_group, now);
   }
   open_->avs = std::move(avs);
+  open_->left_to_driver_model = std::move(left_to_driver_model);
 }
 
 // SUMO's state after a step is the next tick's: the tick goes out now, and the policies decide
@@ -334,6 +342,7 @@ void DdsLockstep::before_step(double /*time_s*/) {
     fleet_.apply(a.vehicle_id, a.perception,
                  fallback_ ? fallback_->acceleration(a.perception) : std::nullopt);
   }
+  for (const auto& id : open_->left_to_driver_model) fleet_.apply(id, {}, std::nullopt);
   report_fallback(fell_back, avs.size());
   ++tick_;
   if (config_.realtime_factor > 0.0) {

@@ -488,9 +488,28 @@ class DriverModel final : public control::Policy {
   }
 };
 
+// Commands every controllable AV flat out through an AvFleet of its own, whatever the fleet
+// says of it: the fleet's guarantee, beneath any controller that would not ask.
+class FlatOutThroughTheFleet final : public sumo::AvController {
+ public:
+  void before_step(double /*time_s*/) override {
+    for (const auto& id : fleet_.controllable()) {
+      fleet_.apply(id, sumo::perceive(id).perception, kFlatOut_m_s2);
+      ++commands;
+    }
+  }
+  void after_step() override { fleet_.settle(); }
+  long commands = 0;
+
+ private:
+  sumo::AvFleet fleet_{"av", 0.5, control::SafeFollowing{}};
+};
+
 // A permissive green for v ('g': yield), the crossing road's green for f, whose path v's crosses:
-// whether f leaves a gap wide enough is SUMO's gap acceptance to judge. An AV commanded flat out
-// there drives exactly the trajectory of one left to SUMO's driver model, and nobody collides.
+// whether f leaves a gap wide enough is SUMO's gap acceptance to judge. The fleet leaves an AV
+// there to SUMO's driver model whatever it is commanded, so the policy is not even asked: an AV
+// commanded flat out drives exactly the trajectory of one left to the driver model, and nobody
+// collides.
 TEST(Safety, AnAvAtAPermissiveGreenIsLeftToTheDriverModel) {
   auto cross = crossroads("permissive", 28, 200, 'g', 'G');
   ASSERT_FALSE(::testing::Test::HasFailure());
@@ -512,10 +531,16 @@ TEST(Safety, AnAvAtAPermissiveGreenIsLeftToTheDriverModel) {
   const auto driven = trajectory;
   trajectory.clear();
   const auto flat_out = run_commanded(spec, kFlatOut_m_s2);
-  EXPECT_GT(flat_out.commands, 10);
+  EXPECT_EQ(flat_out.commands, 0);  // the policy was not asked
   EXPECT_EQ(uncommanded.collisions, 0);
   EXPECT_EQ(flat_out.result.collisions, 0);
   ASSERT_FALSE(driven.empty());
+  EXPECT_EQ(trajectory, driven);
+  trajectory.clear();
+  FlatOutThroughTheFleet through_the_fleet;
+  const auto forced = runner.run(spec, &through_the_fleet);
+  EXPECT_GT(through_the_fleet.commands, 10);
+  EXPECT_EQ(forced.collisions, 0);
   EXPECT_EQ(trajectory, driven);
   fs::remove_all(cross.dir);
 }
