@@ -34,7 +34,7 @@ struct EpisodeSpec {
   // The AVs' SUMO vehicle type, for the safety counts kept apart for AVs; empty: none.
   std::string av_type;
   // Non-empty: SUMO also writes its own collision, FCD and link outputs of the episode into this
-  // existing folder, at full precision, for tracing what happened (they do not change the run).
+  // existing folder, at 6 decimals, for tracing what happened (they do not change the run).
   std::filesystem::path sumo_output_dir;
 };
 

@@ -218,8 +218,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   app.add_option("--out", o.out, "Results CSV, one row per scenario and seed");
   app.add_option("--sumo-outputs", o.sumo_outputs,
-                 "Also keep SUMO's own collision, FCD and link outputs of every episode, at full "
-                 "precision, in DIR/<scenario_id>-s<seed>/ (for tracing a few scenarios: tens of "
+                 "Also keep SUMO's own collision, FCD and link outputs of every episode, at 6 "
+                 "decimals, in DIR/<scenario_id>-s<seed>/ (for tracing a few scenarios: tens of "
                  "MB per episode)");
   app.add_flag("--quiet", o.quiet, "No progress bar");
   app.add_flag("--worker", o.worker, "Internal: serve tasks from a parent eco-eval")->group("");

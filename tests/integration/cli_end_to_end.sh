@@ -59,7 +59,7 @@ diff "$work/r1.cut" "$work/r2.cut" || fail "evaluation is not deterministic"
 [ "$(cut -d, -f1-27 "$work/r3.csv" | sed -n 2p)" = "$(sed -n 2p "$work/r1.cut")" ] || fail "seed 0 differs"
 [ "$(cut -d, -f15 "$work/r3.csv" | sed -n 2p)" != "$(cut -d, -f15 "$work/r3.csv" | sed -n 3p)" ] || fail "seed 1 equals seed 0"
 
-# SUMO's own outputs for tracing, per episode and at full precision; they change no result.
+# SUMO's own outputs for tracing, per episode and at 6 decimals; they change no result.
 "$eval_" --catalog "$work/a/catalog.csv" --method idm --filter "approach_id=a0001" \
   --config "$config" --sumo-outputs "$work/trace" --out "$work/r4.csv" --quiet >/dev/null
 [ "$(cut -d, -f1-27 "$work/r4.csv" | sed -n 2p)" = "$(sed -n 2p "$work/r1.cut")" ] \
@@ -68,7 +68,7 @@ trace="$work/trace/$(cut -d, -f1 "$work/r4.csv" | sed -n 2p)-s0"
 grep -q "</collisions>" "$trace/collisions.xml" || fail "no complete collision output"
 grep -q "</fcd-export>" "$trace/fcd.xml" || fail "no complete FCD output"
 grep -Eq '<vehicle id="W[^"]*" x="[0-9]+\.[0-9]{6}".* acceleration=' "$trace/fcd.xml" \
-  || fail "FCD output lacks approach vehicles at full precision with accelerations"
+  || fail "FCD output lacks approach vehicles at 6 decimals with accelerations"
 grep -q "<link " "$trace/links.xml" || fail "no link output"
 
 # Bad input: clear error, non-zero exit, nothing half-written.

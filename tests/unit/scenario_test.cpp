@@ -55,6 +55,9 @@ TEST(Suite, OutOfRangeValueNamesFileKeyAndRange) {
   EXPECT_NE(m.find("eco_bad_suite.yaml:"), std::string::npos) << m;
   EXPECT_NE(m.find("context.lane_length_m.max"), std::string::npos) << m;
   EXPECT_NE(m.find("[20, 2000]"), std::string::npos) << m;
+  const auto stepping = load_error("stepping_s: 0.25", "stepping_s: 0");
+  EXPECT_NE(stepping.find("human_driver.stepping_s"), std::string::npos) << stepping;
+  EXPECT_NE(stepping.find("[0.01, 1]"), std::string::npos) << stepping;
 }
 
 TEST(Suite, UnknownKeyIsRefused) {
@@ -85,9 +88,6 @@ TEST(Suite, InconsistentValuesAreRefused) {
             std::string::npos);
   EXPECT_NE(load_error("penetrations: [0.2, 1.0]", "penetrations: [0.2, 1.5]").find("[0, 1]"),
             std::string::npos);
-  const auto m = load_error("stepping_s: 0.25", "stepping_s: 0");
-  EXPECT_NE(m.find("human_driver.stepping_s"), std::string::npos) << m;
-  EXPECT_NE(m.find("[0.01, 1]"), std::string::npos) << m;
 }
 
 TEST(Sampling, EveryApproachLiesInTheContextRanges) {
