@@ -134,7 +134,7 @@ void DdsLockstep::publish_maps() {
 void DdsLockstep::publish_signals() {
   if (open_ && open_->tick == tick_) return;
   const double now = sumo::api().simulation.getTime();
-  open_ = OpenTick{tick_, {}, std::nullopt, std::nullopt, {}};
+  open_ = OpenTick{tick_, {}, std::nullopt, std::nullopt};
   for (const auto& [id, state] : lights_.states()) {
     open_->signals.push_back(v2x::to_message(state, tick_, now));
     signals_.write(open_->signals.back());
@@ -296,10 +296,11 @@ void DdsLockstep::open_tick() {
   policies_.update(commands_.matched());
   spat_service_.update(signals_.matched());
   std::vector<sumo::LocalPerception> avs;
-  std::vector<std::string> left_to_driver_model;
   for (const auto& id : fleet_.controllable()) {
+    // A command would have no consequence: the AV gets SUMO's driver model for the coming step
+    // now, and its policy is not asked.
     if (fleet_.ignores_commands(id)) {
-      left_to_driver_model.push_back(id);
+      fleet_.apply(id, {}, std::nullopt);
     } else {
       avs.push_back(sumo::perceive(id));
     }
@@ -315,7 +316,6 @@ void DdsLockstep::open_tick() {
     if (frame != spat.end()) control::join_spat(a.perception, frame->second, a.signal_group, now);
   }
   open_->avs = std::move(avs);
-  open_->left_to_driver_model = std::move(left_to_driver_model);
 }
 
 // SUMO's state after a step is the next tick's: the tick goes out now, and the policies decide
@@ -342,7 +342,6 @@ void DdsLockstep::before_step(double /*time_s*/) {
     fleet_.apply(a.vehicle_id, a.perception,
                  fallback_ ? fallback_->acceleration(a.perception) : std::nullopt);
   }
-  for (const auto& id : open_->left_to_driver_model) fleet_.apply(id, {}, std::nullopt);
   report_fallback(fell_back, avs.size());
   ++tick_;
   if (config_.realtime_factor > 0.0) {

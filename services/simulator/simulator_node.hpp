@@ -111,8 +111,6 @@ class DdsLockstep final : public sumo::AvController {
     std::vector<eco_msgs::sim::SignalController> signals;
     std::optional<eco_msgs::v2x::PerceptionFrame> perception;
     std::optional<std::vector<sumo::LocalPerception>> avs;
-    // AVs the fleet leaves to SUMO's driver model whatever commanded: not asked for a command.
-    std::vector<std::string> left_to_driver_model;
   };
   std::optional<OpenTick> open_;
   std::optional<ClockTick> last_clock_;
