@@ -6,6 +6,7 @@
 
 #include "scenario/generator.hpp"
 #include "sumo/safety_monitor.hpp"
+#include "sumo/stop_line_bound.hpp"
 #include "sumo/sumo_api.hpp"
 
 namespace eco::sumo {
@@ -82,6 +83,8 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
   EpisodeResult result;
   SafetyMonitor safety(spec.emergency_decel_m_s2, spec.av_type);
   safety.load();
+  // Part of the drivers' model when on: warm-up included.
+  StopLineBound stop_line_bound(dt);
 
   // After step() SUMO's clock has advanced by dt while the states it reports, including the
   // vehicles inserted in that step at their insertion position, belong to the step's start time
@@ -91,7 +94,9 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
     const double upcoming = static_cast<double>(k) * dt;
     const bool measured = upcoming + 0.5 * dt >= timing.warmup_s;
     const bool controlled = controller != nullptr && measured;
+    if (spec.stop_line_bound) stop_line_bound.release();
     if (controlled) controller->before_step(upcoming);
+    if (spec.stop_line_bound) stop_line_bound.apply();
     if (measured) safety.before_step();
     simulation.step();
     if (measured) safety.after_step();

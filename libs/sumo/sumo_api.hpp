@@ -44,6 +44,7 @@ struct SumoApi {
     std::vector<std::pair<std::string, double>> (*getNeighbors)(const std::string& id, int mode);
     std::vector<libsumo::TraCIBestLanesData> (*getBestLanes)(const std::string& id);
     std::vector<libsumo::TraCINextTLSData> (*getNextTLS)(const std::string& id);
+    double (*getStopSpeed)(const std::string& id, double speed_m_s, double gap_m);
     void (*setSpeed)(const std::string& id, double speed_m_s);
     void (*setSpeedMode)(const std::string& id, int mode);
   };

@@ -44,6 +44,7 @@ const SumoApi& table_of() {
               .getNeighbors = &Vehicle::getNeighbors,
               .getBestLanes = &Vehicle::getBestLanes,
               .getNextTLS = &Vehicle::getNextTLS,
+              .getStopSpeed = &Vehicle::getStopSpeed,
               .setSpeed = &Vehicle::setSpeed,
               .setSpeedMode = &Vehicle::setSpeedMode,
           },

@@ -2,12 +2,13 @@
 
 namespace eco::training {
 
-RolloutRunner::RolloutRunner(sumo::EpisodeTiming timing, const std::filesystem::path& fleet_config,
-                             rl::RewardWeights reward, std::string av_type)
-    : timing_(timing),
+RolloutRunner::RolloutRunner(const eval::EvalConfig& evaluation, rl::RewardWeights reward,
+                             std::string av_type)
+    : timing_(evaluation.timing),
+      stop_line_bound_(evaluation.stop_line_bound),
       reward_(reward),
       av_type_(std::move(av_type)),
-      emissions_(emissions::FleetEmissions::from_config(fleet_config)) {}
+      emissions_(emissions::FleetEmissions::from_config(evaluation.fleet_config)) {}
 
 RolloutOutcome RolloutRunner::run(const TaskSpec& task, const rl::Actor& actor,
                                   std::function<bool()> on_step) {
@@ -17,6 +18,7 @@ RolloutOutcome RolloutRunner::run(const TaskSpec& task, const rl::Actor& actor,
   spec.approach_edge = task.approach_edge;
   spec.seed = task.sumo_seed;
   spec.timing = timing_;
+  spec.stop_line_bound = stop_line_bound_;
   spec.av_type = av_type_;
   spec.on_step = std::move(on_step);
   rl::RolloutCollector collector(actor, reward_, av_type_, timing_.step_s, emissions_,

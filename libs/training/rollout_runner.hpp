@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "emissions/fleet_emissions.hpp"
+#include "eval/eval_config.hpp"
 #include "learn/rollout_batch.hpp"
 #include "rl/actor.hpp"
 #include "rl/rollout.hpp"
@@ -22,16 +23,18 @@ struct RolloutOutcome {
 
 class RolloutRunner {
  public:
+  // `evaluation`: the episodes' timing, emission fleet and drivers, as an evaluation runs them.
   // `av_type`: the SUMO vehicle type of the AVs (the generated suites' "av" by default; other
   // networks name theirs).
-  RolloutRunner(sumo::EpisodeTiming timing, const std::filesystem::path& fleet_config,
-                rl::RewardWeights reward, std::string av_type = scenario::kAvType);
+  RolloutRunner(const eval::EvalConfig& evaluation, rl::RewardWeights reward,
+                std::string av_type = scenario::kAvType);
   // `on_step` runs after every step (a heartbeat); returning false abandons the episode.
   RolloutOutcome run(const TaskSpec& task, const rl::Actor& actor,
                      std::function<bool()> on_step = {});
 
  private:
   sumo::EpisodeTiming timing_;
+  bool stop_line_bound_;
   rl::RewardWeights reward_;
   std::string av_type_;
   emissions::FleetEmissions emissions_;

@@ -346,6 +346,20 @@ TEST(Safety, TheSafetyLayerStopsAFlatOutAvBehindAStoppedCar) {
 // 10 m/s; AV v from the west, on the rightmost lane, departing at `v_depart_s` and
 // `v_depart_pos_m` at 10 m/s. SUMO signal states, set every step: `v_state` for the links from
 // v's road, `f_state` for the others.
+// Sets the crossroads' signal states, every step.
+std::function<bool()> crossroads_signals(char v_state, char f_state) {
+  return [v_state, f_state] {
+    for (const auto& tls : libsumo::TrafficLight::getIDList()) {
+      std::string state;
+      for (const auto& links : libsumo::TrafficLight::getControlledLinks(tls)) {
+        state += !links.empty() && links.front().fromLane.starts_with("in_") ? v_state : f_state;
+      }
+      libsumo::TrafficLight::setRedYellowGreenState(tls, state);
+    }
+    return true;
+  };
+}
+
 struct Crossroads {
   fs::path dir;
   sumo::EpisodeSpec spec;
@@ -380,16 +394,7 @@ Crossroads crossroads(const std::string& name, double v_depart_s, double v_depar
   cross.spec.approach_edge = "in";
   cross.spec.av_type = "av";
   cross.spec.timing = {0.5, 25.0, 100.0};
-  cross.spec.on_step = [v_state, f_state] {
-    for (const auto& tls : libsumo::TrafficLight::getIDList()) {
-      std::string state;
-      for (const auto& links : libsumo::TrafficLight::getControlledLinks(tls)) {
-        state += !links.empty() && links.front().fromLane.starts_with("in_") ? v_state : f_state;
-      }
-      libsumo::TrafficLight::setRedYellowGreenState(tls, state);
-    }
-    return true;
-  };
+  cross.spec.on_step = crossroads_signals(v_state, f_state);
   return cross;
 }
 
@@ -543,6 +548,80 @@ TEST(Safety, AnAvAtAPermissiveGreenIsLeftToTheDriverModel) {
   EXPECT_EQ(forced.collisions, 0);
   EXPECT_EQ(trajectory, driven);
   fs::remove_all(cross.dir);
+}
+
+// The drivers first before a permissive line whose link is closed (SUMO's own answer for a car
+// arriving now) and whose IDM stop speed would carry them past their stopping point in one step.
+std::vector<std::string> at_risk_before_closed_permissive_line() {
+  std::vector<std::string> out;
+  for (const auto& tls : libsumo::TrafficLight::getIDList()) {
+    const auto links = libsumo::TrafficLight::getControlledLinks(tls);
+    const auto state = libsumo::TrafficLight::getRedYellowGreenState(tls);
+    std::set<std::string> lanes;
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      if (state[i] == 'g') {
+        for (const auto& l : links[i]) lanes.insert(l.fromLane);
+      }
+    }
+    for (const auto& lane : lanes) {
+      const auto ids = libsumo::Lane::getLastStepVehicleIDs(lane);
+      if (ids.empty()) continue;
+      const auto& first = ids.back();
+      const auto next = libsumo::Vehicle::getNextTLS(first);
+      if (next.empty() || next.front().state != 'g') continue;
+      const auto& via = links[static_cast<std::size_t>(next.front().tlIndex)].front().viaLane;
+      bool closed = false;
+      for (const auto& c : libsumo::Lane::getLinks(lane)) {
+        if (c.approachedInternal == via) closed = !c.isOpen;
+      }
+      const double gap = std::max(0.0, next.front().dist - 0.1);
+      const double wait =
+          libsumo::Vehicle::getStopSpeed(first, libsumo::Vehicle::getSpeed(first), gap);
+      if (closed && wait * 0.5 > gap) out.push_back(first);
+    }
+  }
+  return out;
+}
+
+// SUMO 1.15's IDM, waiting at a permissive line, can end a step past it (sumo/stop_line_bound.hpp).
+// Over the unprotected-left approaches among the paper suite's first ones, under IDM: a driver
+// first at a permissive line whose link is closed (a foe approaching) and whose stop speed would
+// carry it past the line in the step. SUMO's IDM alone drives some of them onto the junction;
+// with the bound none leaves its lane in that step.
+TEST(Safety, ADriverWaitingAtAPermissiveLineStaysBehindIt) {
+  scenario::SuiteConfig suite = scenario::load_suite(kSource / "configs/scenarios/paper.yaml");
+  const auto dir = temp_dir("creep");
+  scenario::GenerateOptions options;
+  options.out_dir = dir;
+  options.limit = 12;  // 5 such moments under SUMO's IDM alone, 4 of them onto the junction
+  options.progress = false;
+  const auto report = scenario::generate_suite(suite, options);
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  std::map<bool, int> crept;  // bound on or off → drivers onto the junction past a closed line
+  for (const bool bound : {false, true}) {
+    for (const auto& e : report.scenarios) {
+      if (e.context.left_turn != scenario::LeftTurn::unprotected) continue;
+      sumo::EpisodeSpec spec;
+      spec.net_file = e.net_file;
+      spec.route_file = e.route_file;
+      spec.approach_edge = e.approach_edge;
+      spec.timing = {0.5, 25.0, 600.0};
+      spec.stop_line_bound = bound;
+      std::vector<std::string> watched;  // at risk in the coming step
+      spec.on_step = [&] {
+        for (const auto& id : watched) {
+          if (in_network(id) && libsumo::Vehicle::getLaneID(id).starts_with(":")) ++crept[bound];
+        }
+        watched = at_risk_before_closed_permissive_line();
+        return true;
+      };
+      runner.run(spec, nullptr);
+    }
+  }
+  EXPECT_GT(crept[false], 0);  // the premise: SUMO 1.15's IDM on its own
+  EXPECT_EQ(crept[true], 0);
+  fs::remove_all(dir);
 }
 
 // In training, too: an MTL actor's AV approaching a permissive green all the way to the junction
