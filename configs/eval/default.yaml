@@ -3,9 +3,10 @@ episode:
   step_s: 0.5        # SUMO step length
   warmup_s: 25       # simulated before control and metrics start (50 steps)
   horizon_s: 1000    # measured time after the warm-up
-  stop_line_bound: true  # the drivers SUMO drives get the stop-line bound that SUMO 1.15's IDM
-                         # lacks at permissive lines (libs/sumo/stop_line_bound.hpp); false: SUMO's
-                         # IDM as it is, whose drivers can creep past a closed line
+  # The drivers SUMO drives get the bound on a stop at a permissive line that SUMO 1.15's IDM
+  # lacks (libs/sumo/permissive_stop_bound.hpp); false: SUMO's IDM as it is, whose drivers can
+  # creep past a closed line.
+  permissive_stop_bound: true
 emissions:
   fleet: ../emissions/fleet.yaml   # vehicle types → NeuralMOVES classes; relative to this file
 nominal:             # the GLOSA-style nominal controller (Algorithm 1 of the paper)

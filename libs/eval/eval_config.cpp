@@ -14,7 +14,7 @@ EvalConfig load_eval_config(const std::filesystem::path& file,
   c.timing.step_s = episode.number_or("step_s", {0.05, 2.0}, c.timing.step_s);
   c.timing.warmup_s = episode.number_or("warmup_s", {0.0, 3600.0}, c.timing.warmup_s);
   c.timing.horizon_s = episode.number_or("horizon_s", {1.0, 86400.0}, c.timing.horizon_s);
-  c.stop_line_bound = episode.boolean_or("stop_line_bound", c.stop_line_bound);
+  c.permissive_stop_bound = episode.boolean_or("permissive_stop_bound", c.permissive_stop_bound);
   episode.reject_unknown_keys();
   const config::Section emissions = root.section("emissions");
   const std::filesystem::path fleet = emissions.text("fleet");

@@ -14,7 +14,7 @@ namespace eco::eval {
 
 struct EvalConfig {
   sumo::EpisodeTiming timing;
-  bool stop_line_bound = true;         // `episode:`: see sumo::EpisodeSpec::stop_line_bound
+  bool permissive_stop_bound = true;   // `episode:`: see sumo::EpisodeSpec::permissive_stop_bound
   std::filesystem::path fleet_config;  // absolute
   control::NominalParams nominal;
   control::ControlNoiseParams control_noise;  // `control_noise:`; absent: none

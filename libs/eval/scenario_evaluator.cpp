@@ -88,7 +88,7 @@ EvalRow ScenarioEvaluator::evaluate(const scenario::ScenarioEntry& entry, int se
   spec.approach_edge = entry.approach_edge;
   spec.seed = seed;
   spec.timing = t;
-  spec.stop_line_bound = config_.stop_line_bound;
+  spec.permissive_stop_bound = config_.permissive_stop_bound;
   spec.emergency_decel_m_s2 = config_.emergency_decel_m_s2;
   spec.av_type = scenario::kAvType;
   if (!sumo_output_root_.empty()) {

@@ -5,8 +5,8 @@
 #include <unordered_map>
 
 #include "scenario/generator.hpp"
+#include "sumo/permissive_stop_bound.hpp"
 #include "sumo/safety_monitor.hpp"
-#include "sumo/stop_line_bound.hpp"
 #include "sumo/sumo_api.hpp"
 
 namespace eco::sumo {
@@ -84,7 +84,7 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
   SafetyMonitor safety(spec.emergency_decel_m_s2, spec.av_type);
   safety.load();
   // Part of the drivers' model when on: warm-up included.
-  StopLineBound stop_line_bound(dt);
+  PermissiveStopBound permissive_stop(dt);
 
   // After step() SUMO's clock has advanced by dt while the states it reports, including the
   // vehicles inserted in that step at their insertion position, belong to the step's start time
@@ -94,9 +94,9 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
     const double upcoming = static_cast<double>(k) * dt;
     const bool measured = upcoming + 0.5 * dt >= timing.warmup_s;
     const bool controlled = controller != nullptr && measured;
-    if (spec.stop_line_bound) stop_line_bound.release();
+    if (spec.permissive_stop_bound) permissive_stop.release();
     if (controlled) controller->before_step(upcoming);
-    if (spec.stop_line_bound) stop_line_bound.apply();
+    if (spec.permissive_stop_bound) permissive_stop.apply();
     if (measured) safety.before_step();
     simulation.step();
     if (measured) safety.after_step();

@@ -33,9 +33,9 @@ struct EpisodeSpec {
   double emergency_decel_m_s2 = 4.5;
   // The AVs' SUMO vehicle type, for the safety counts kept apart for AVs; empty: none.
   std::string av_type;
-  // Whether the drivers SUMO drives get the stop-line bound its IDM lacks (stop_line_bound.hpp);
-  // false: SUMO's IDM as it is.
-  bool stop_line_bound = true;
+  // Whether the drivers SUMO drives get the bound on a stop at a permissive line that its IDM
+  // lacks (permissive_stop_bound.hpp); false: SUMO's IDM as it is.
+  bool permissive_stop_bound = true;
   // Non-empty: SUMO also writes its own collision, FCD and link outputs of the episode into this
   // existing folder, at 6 decimals, for tracing what happened (they do not change the run).
   std::filesystem::path sumo_output_dir;

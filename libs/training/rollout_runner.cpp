@@ -5,7 +5,7 @@ namespace eco::training {
 RolloutRunner::RolloutRunner(const eval::EvalConfig& evaluation, rl::RewardWeights reward,
                              std::string av_type)
     : timing_(evaluation.timing),
-      stop_line_bound_(evaluation.stop_line_bound),
+      permissive_stop_bound_(evaluation.permissive_stop_bound),
       reward_(reward),
       av_type_(std::move(av_type)),
       emissions_(emissions::FleetEmissions::from_config(evaluation.fleet_config)) {}
@@ -18,7 +18,7 @@ RolloutOutcome RolloutRunner::run(const TaskSpec& task, const rl::Actor& actor,
   spec.approach_edge = task.approach_edge;
   spec.seed = task.sumo_seed;
   spec.timing = timing_;
-  spec.stop_line_bound = stop_line_bound_;
+  spec.permissive_stop_bound = permissive_stop_bound_;
   spec.av_type = av_type_;
   spec.on_step = std::move(on_step);
   rl::RolloutCollector collector(actor, reward_, av_type_, timing_.step_s, emissions_,

@@ -34,7 +34,7 @@ class RolloutRunner {
 
  private:
   sumo::EpisodeTiming timing_;
-  bool stop_line_bound_;
+  bool permissive_stop_bound_;
   rl::RewardWeights reward_;
   std::string av_type_;
   emissions::FleetEmissions emissions_;

@@ -105,7 +105,7 @@ int run(const Request& r) {
   spec.approach_edge = entry.approach_edge;
   spec.seed = r.seed;
   spec.timing = timing;
-  spec.stop_line_bound = config.evaluation.stop_line_bound;
+  spec.permissive_stop_bound = config.evaluation.permissive_stop_bound;
   spec.emergency_decel_m_s2 = config.evaluation.emergency_decel_m_s2;
   spec.av_type = config.av_type;
   const auto announce = [&](eco_msgs::sim::EpisodeEventKind kind, const std::string& detail = "",

@@ -583,11 +583,11 @@ std::vector<std::string> at_risk_before_closed_permissive_line() {
   return out;
 }
 
-// SUMO 1.15's IDM, waiting at a permissive line, can end a step past it (sumo/stop_line_bound.hpp).
-// Over the unprotected-left approaches among the paper suite's first ones, under IDM: a driver
-// first at a permissive line whose link is closed (a foe approaching) and whose stop speed would
-// carry it past the line in the step. SUMO's IDM alone drives some of them onto the junction;
-// with the bound none leaves its lane in that step.
+// SUMO 1.15's IDM, waiting at a permissive line, can end a step past it
+// (sumo/permissive_stop_bound.hpp). Over the unprotected-left approaches among the paper suite's
+// first ones, under IDM: a driver first at a permissive line whose link is closed (a foe
+// approaching) and whose stop speed would carry it past the line in the step. SUMO's IDM alone
+// drives some of them onto the junction; with the bound none leaves its lane in that step.
 TEST(Safety, ADriverWaitingAtAPermissiveLineStaysBehindIt) {
   scenario::SuiteConfig suite = scenario::load_suite(kSource / "configs/scenarios/paper.yaml");
   const auto dir = temp_dir("creep");
@@ -607,7 +607,7 @@ TEST(Safety, ADriverWaitingAtAPermissiveLineStaysBehindIt) {
       spec.route_file = e.route_file;
       spec.approach_edge = e.approach_edge;
       spec.timing = {0.5, 25.0, 600.0};
-      spec.stop_line_bound = bound;
+      spec.permissive_stop_bound = bound;
       std::vector<std::string> watched;  // at risk in the coming step
       spec.on_step = [&] {
         for (const auto& id : watched) {

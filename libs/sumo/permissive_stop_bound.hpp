@@ -1,10 +1,10 @@
 #pragma once
-// The stop-line bound that SUMO 1.15's IDM lacks. A driver waiting at a closed permissive link
-// (a 'g' green: yield to oncoming traffic) aims to stop 0.1 m short of the line at IDM's stop
-// speed, which SUMO integrates in sub-steps (`stepping`) and does not bound by the gap (that check
-// is commented out in its MSCFModel_IDM::stopSpeed). Creeping up to the line, a sub-step that
-// ends at rest is followed by one at IDM's full acceleration (its desired gap is zero at
-// standstill), so the step can end past the line, on the junction's internal lane, from where
+// The bound on a stop at a permissive line that SUMO 1.15's IDM lacks. A driver waiting at a closed
+// permissive link (a 'g' green: yield to oncoming traffic) aims to stop 0.1 m short of the line at
+// IDM's stop speed, which SUMO integrates in sub-steps (`stepping`) and does not bound by the gap
+// (that check is commented out in its MSCFModel_IDM::stopSpeed). Creeping up to the line, a
+// sub-step that ends at rest is followed by one at IDM's full acceleration (its desired gap is zero
+// at standstill), so the step can end past the line, on the junction's internal lane, from where
 // SUMO lets the driver go on across the oncoming traffic it was yielding to. Before every step
 // this asks SUMO for that stop speed of the first vehicle before each permissive line and, where
 // a step at it would carry the vehicle past its stopping point, caps the vehicle's speed for the
@@ -17,9 +17,9 @@
 
 namespace eco::sumo {
 
-class StopLineBound {
+class PermissiveStopBound {
  public:
-  explicit StopLineBound(double step_s) : step_s_(step_s) {}
+  explicit PermissiveStopBound(double step_s) : step_s_(step_s) {}
   // Before a controller acts: the vehicles capped for the last step go back to their driver
   // model.
   void release();

@@ -1,4 +1,4 @@
-#include "sumo/stop_line_bound.hpp"
+#include "sumo/permissive_stop_bound.hpp"
 
 #include <algorithm>
 #include <set>
@@ -14,7 +14,7 @@ constexpr double kWaitOffset_m = 0.1;
 constexpr char kPermissiveGreen = 'g';
 }  // namespace
 
-void StopLineBound::release() {
+void PermissiveStopBound::release() {
   for (const auto& id : capped_) {
     try {
       api().vehicle.setSpeed(id, -1.0);
@@ -25,7 +25,7 @@ void StopLineBound::release() {
   capped_.clear();
 }
 
-void StopLineBound::load_signals() {
+void PermissiveStopBound::load_signals() {
   for (const auto& tls : api().trafficlight.getIDList()) {
     auto& lanes = incoming_[tls];
     for (const auto& signal : api().trafficlight.getControlledLinks(tls)) {
@@ -35,7 +35,7 @@ void StopLineBound::load_signals() {
   }
 }
 
-void StopLineBound::apply() {
+void PermissiveStopBound::apply() {
   const auto& vehicle = api().vehicle;
   if (incoming_.empty()) load_signals();
   std::set<std::string> permissive;
