@@ -57,7 +57,6 @@ void PermissiveStopBound::apply() {
     // With SUMO's checks on, the commanded speed only lowers what the driver model chose.
     vehicle.setSpeed(first, gap / step_s_);
     capped_.push_back(first);
-    ++capped_steps_;
   }
 }
 

@@ -25,16 +25,13 @@ class PermissiveStopBound {
   void release();
   // After the controller, right before the step.
   void apply();
-  // Vehicle-steps capped so far.
-  long capped_steps() const { return capped_steps_; }
 
  private:
   double step_s_;
   // Per signal: the incoming lanes of each link index, read once (the network does not change
   // during an episode).
   std::map<std::string, std::vector<std::vector<std::string>>> incoming_;
-  std::vector<std::string> capped_;
-  long capped_steps_ = 0;
+  std::vector<std::string> capped_;  // this step
   void load_signals();
 };
 

@@ -346,20 +346,6 @@ TEST(Safety, TheSafetyLayerStopsAFlatOutAvBehindAStoppedCar) {
 // 10 m/s; AV v from the west, on the rightmost lane, departing at `v_depart_s` and
 // `v_depart_pos_m` at 10 m/s. SUMO signal states, set every step: `v_state` for the links from
 // v's road, `f_state` for the others.
-// Sets the crossroads' signal states, every step.
-std::function<bool()> crossroads_signals(char v_state, char f_state) {
-  return [v_state, f_state] {
-    for (const auto& tls : libsumo::TrafficLight::getIDList()) {
-      std::string state;
-      for (const auto& links : libsumo::TrafficLight::getControlledLinks(tls)) {
-        state += !links.empty() && links.front().fromLane.starts_with("in_") ? v_state : f_state;
-      }
-      libsumo::TrafficLight::setRedYellowGreenState(tls, state);
-    }
-    return true;
-  };
-}
-
 struct Crossroads {
   fs::path dir;
   sumo::EpisodeSpec spec;
@@ -394,7 +380,16 @@ Crossroads crossroads(const std::string& name, double v_depart_s, double v_depar
   cross.spec.approach_edge = "in";
   cross.spec.av_type = "av";
   cross.spec.timing = {0.5, 25.0, 100.0};
-  cross.spec.on_step = crossroads_signals(v_state, f_state);
+  cross.spec.on_step = [v_state, f_state] {
+    for (const auto& tls : libsumo::TrafficLight::getIDList()) {
+      std::string state;
+      for (const auto& links : libsumo::TrafficLight::getControlledLinks(tls)) {
+        state += !links.empty() && links.front().fromLane.starts_with("in_") ? v_state : f_state;
+      }
+      libsumo::TrafficLight::setRedYellowGreenState(tls, state);
+    }
+    return true;
+  };
   return cross;
 }
 
