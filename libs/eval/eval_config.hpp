@@ -14,7 +14,8 @@ namespace eco::eval {
 
 struct EvalConfig {
   sumo::EpisodeTiming timing;
-  bool permissive_stop_bound = true;   // `episode:`: see sumo::EpisodeSpec::permissive_stop_bound
+  // `episode:`; the drivers' model of sumo::EpisodeSpec, whose default it keeps.
+  bool permissive_stop_bound = sumo::EpisodeSpec{}.permissive_stop_bound;
   std::filesystem::path fleet_config;  // absolute
   control::NominalParams nominal;
   control::ControlNoiseParams control_noise;  // `control_noise:`; absent: none

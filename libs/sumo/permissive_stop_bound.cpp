@@ -33,11 +33,12 @@ void PermissiveStopBound::load_signals() {
       for (const auto& link : signal) from.push_back(link.fromLane);
     }
   }
+  loaded_ = true;
 }
 
 void PermissiveStopBound::apply() {
   const auto& vehicle = api().vehicle;
-  if (incoming_.empty()) load_signals();
+  if (!loaded_) load_signals();
   std::set<std::string> permissive;
   for (const auto& [tls, lanes] : incoming_) {
     const std::string state = api().trafficlight.getRedYellowGreenState(tls);

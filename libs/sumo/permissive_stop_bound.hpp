@@ -31,6 +31,7 @@ class PermissiveStopBound {
   // Per signal: the incoming lanes of each link index, read once (the network does not change
   // during an episode).
   std::map<std::string, std::vector<std::vector<std::string>>> incoming_;
+  bool loaded_ = false;  // a network without signals has no incoming lanes to read again
   std::vector<std::string> capped_;  // this step
   void load_signals();
 };
