@@ -90,6 +90,12 @@ Participant::~Participant() {
   DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
+void Participant::delete_writer(eprosima::fastdds::dds::DataWriter* writer) {
+  std::size_t removed = 0;
+  writer->clear_history(&removed);
+  publisher_->delete_datawriter(writer);
+}
+
 eprosima::fastdds::dds::Topic* Participant::topic(const std::string& name,
                                                   eprosima::fastdds::dds::TypeSupport type) {
   const auto it = topics_.find(name);

@@ -42,6 +42,12 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic(const std::string& name,
                                        eprosima::fastdds::dds::TypeSupport type);
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  // Deletes a writer of this participant's publisher, its history emptied first: Fast DDS 2.9
+  // releases the samples of a writer being deleted while its periodic heartbeat may still walk
+  // them, and a heartbeat caught there spins forever holding the writer's lock (seen with a
+  // keyed writer whose killed reader was still matched). An empty history leaves it nothing to
+  // walk. Whatever a caller wants delivered it waits for before (Writer::wait_acknowledged).
+  void delete_writer(eprosima::fastdds::dds::DataWriter* writer);
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
 
  private:
@@ -62,7 +68,7 @@ class Writer {
             topic)) {
     if (writer_ == nullptr) throw DdsError("cannot create a writer on " + topic);
   }
-  ~Writer() { participant_.publisher()->delete_datawriter(writer_); }
+  ~Writer() { participant_.delete_writer(writer_); }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
 

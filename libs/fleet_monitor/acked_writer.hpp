@@ -22,7 +22,7 @@ class AckedWriter {
             writer_qos(participant, topic))) {
     if (writer_ == nullptr) throw dds::DdsError("cannot create a writer on " + topic);
   }
-  ~AckedWriter() { participant_.publisher()->delete_datawriter(writer_); }
+  ~AckedWriter() { participant_.delete_writer(writer_); }
   AckedWriter(const AckedWriter&) = delete;
   AckedWriter& operator=(const AckedWriter&) = delete;
 

@@ -618,8 +618,14 @@ TEST(EmissionMonitor, KilledAndRestartedMidEpisodeLosesAndDuplicatesNothing) {
   const TestSetup s = set_up("restart");
   const std::string episode = "ep-" + std::to_string(::getpid());
   const Expected want = work_out(s.fleet, episode);
-  const auto ticks = synthetic_episode(episode);
+  auto ticks = synthetic_episode(episode);
   constexpr std::uint64_t kKillAfter = 22;  // h1 left at tick 20; h2, a1, a2 are driving
+  // After the restart the clocks say how many states their tick has, as the simulator's do: the
+  // first samples to a newly matched reader may come by repair, after the next tick's, and a
+  // clock without a count would close its tick without them.
+  for (std::uint64_t k = kKillAfter + 1; k < ticks.size(); ++k) {
+    ticks[k].clock.vehicle_states(static_cast<std::uint32_t>(ticks[k].states.size()));
+  }
   Deployment dds(s.domain);
 
   std::map<std::string, fm::Trip> before;
