@@ -12,6 +12,7 @@ ppo:
   learning_rate: 0.005        # shared; actor_learning_rate / critic_learning_rate override it
   normalize_advantages: true
   value_clip_range: 0         # 0: unclipped value loss
+  target_kl: 0                # 0: off; else an update stops once its KL exceeds 1.5 × this
   actor_hidden: [128, 128, 128]
   critic_hidden: [128, 128, 128]
   zero_init_last_actor_layer: true   # the residual starts at exactly 0

@@ -53,6 +53,7 @@ PpoConfig read_ppo_config(const config::Section& s) {
   c.critic_learning_rate = s.number_or("critic_learning_rate", {0, 1}, lr);
   c.normalize_advantages = s.boolean_or("normalize_advantages", c.normalize_advantages);
   c.value_clip_range = s.number_or("value_clip_range", {0, 1e6}, c.value_clip_range);
+  c.target_kl = s.number_or("target_kl", {0, 10}, c.target_kl);
   c.actor_hidden = layer_list(s, "actor_hidden", c.actor_hidden);
   c.critic_hidden = layer_list(s, "critic_hidden", c.critic_hidden);
   c.zero_init_last_actor_layer =
@@ -95,6 +96,7 @@ std::string to_yaml(const PpoConfig& c) {
       << "  critic_learning_rate: " << c.critic_learning_rate << "\n"
       << "  normalize_advantages: " << (c.normalize_advantages ? "true" : "false") << "\n"
       << "  value_clip_range: " << c.value_clip_range << "\n"
+      << "  target_kl: " << c.target_kl << "\n"
       << "  actor_hidden: " << yaml_list(c.actor_hidden) << "\n"
       << "  critic_hidden: " << yaml_list(c.critic_hidden) << "\n"
       << "  zero_init_last_actor_layer: " << (c.zero_init_last_actor_layer ? "true" : "false")

@@ -29,6 +29,11 @@ struct PpoConfig {
   // 0 leaves the value loss unclipped; otherwise the value may move at most this far from its
   // value at sampling time before the loss stops rewarding it (as in PPO2).
   double value_clip_range = 0.0;
+  // 0 is off. Otherwise an update stops, before the step of the minibatch that shows it, once
+  // the approximate KL between the sampling policy and the updated one exceeds 1.5 × this
+  // (Stable-Baselines3's target_kl): a large learning rate then cannot carry the policy far from
+  // the one whose samples it learns from.
+  double target_kl = 0.0;
   std::vector<int> actor_hidden = {128, 128, 128};
   std::vector<int> critic_hidden = {128, 128, 128};
   bool zero_init_last_actor_layer = true;

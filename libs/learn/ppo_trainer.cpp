@@ -176,7 +176,9 @@ PpoStats PpoTrainer::update(const RolloutBatch& batch) {
   // uninterrupted one did without saving generator state.
   shuffle_rng_ =
       Rng(derive_seed(config_.seed, "minibatches", static_cast<std::uint64_t>(iteration_)));
-  for (int epoch = 0; epoch < config_.epochs; ++epoch) {
+  const double kl_limit = 1.5 * config_.target_kl;
+  bool stop = false;
+  for (int epoch = 0; epoch < config_.epochs && !stop; ++epoch) {
     shuffle(order);
     for (std::size_t k = 0; k < minibatches; ++k) {
       const std::size_t begin = config_.minibatch_size > 0
@@ -191,6 +193,10 @@ PpoStats PpoTrainer::update(const RolloutBatch& batch) {
       grad_.setZero();
       const LossTerms t = loss_.evaluate(actor_, critic_, minibatch_, train_actor,
                                          grad_.head(actor_n), grad_.tail(critic_n));
+      if (train_actor && kl_limit > 0.0 && t.approx_kl > kl_limit) {
+        stop = true;
+        break;
+      }
       grad_ *= config_.gradient_sign;
       stats.grad_norm += clip_grad_norm(grad_, config_.max_grad_norm);
       if (train_actor) {
@@ -207,7 +213,7 @@ PpoStats PpoTrainer::update(const RolloutBatch& batch) {
       ++stats.minibatch_steps;
     }
   }
-  const auto steps = static_cast<double>(stats.minibatch_steps);
+  const auto steps = static_cast<double>(std::max(stats.minibatch_steps, 1L));
   for (double* x : {&stats.policy_loss, &stats.value_loss, &stats.entropy, &stats.approx_kl,
                     &stats.clip_fraction, &stats.grad_norm}) {
     *x /= steps;

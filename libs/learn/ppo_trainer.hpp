@@ -29,7 +29,7 @@ struct PpoStats {
   double explained_variance = 0;
   double grad_norm = 0;  // before clipping
   bool actor_trained = false;
-  long minibatch_steps = 0;
+  long minibatch_steps = 0;  // below epochs × minibatches where target_kl ended the update
   std::size_t sample_count = 0;
 };
 

@@ -55,6 +55,7 @@ TEST(PpoConfig, RefusesUnknownKeysBadRangesAndConflicts) {
   expect_error("ppo: {actor_hidden: [128, 0]}", "ppo.actor_hidden");
   expect_error("ppo: {actor_hidden: [12.5]}", "whole numbers");
   expect_error("ppo: {adam_eps: 0}", "ppo.adam_eps");
+  expect_error("ppo: {target_kl: -0.01}", "ppo.target_kl");
   expect_error("ppo: {zero_init_last_actor_layer: maybe}", "true or false");
 }
 
@@ -66,6 +67,7 @@ TEST(PpoConfig, YamlTextReadsBackToTheSameConfig) {
   c.minibatch_count = 0;
   c.actor_hidden = {32, 16};
   c.value_clip_range = 0.3;
+  c.target_kl = 0.015;
   c.seed = 123456789;
   c.zero_init_last_actor_layer = false;
   const PpoConfig r = read_ppo_config(config::load_text(to_yaml(c), "t").section("ppo"));
@@ -73,6 +75,7 @@ TEST(PpoConfig, YamlTextReadsBackToTheSameConfig) {
   EXPECT_DOUBLE_EQ(r.clip_range, c.clip_range);
   EXPECT_EQ(r.actor_hidden, c.actor_hidden);
   EXPECT_EQ(r.seed, c.seed);
+  EXPECT_DOUBLE_EQ(r.target_kl, c.target_kl);
   EXPECT_FALSE(r.zero_init_last_actor_layer);
 }
 

@@ -199,6 +199,32 @@ TEST(PpoTrainer, WarmUpTrainsOnlyTheCriticAndStatsAreSane) {
   EXPECT_EQ(trainer.iteration(), 3);
 }
 
+// With target_kl set, an update ends at the first minibatch whose KL from the sampling policy
+// is beyond 1.5 × target_kl, without taking its step; with 0 it runs every epoch.
+TEST(PpoTrainer, TargetKlEndsAnUpdateOnceThePolicyMovedTooFar) {
+  PpoConfig config = lqr_config();
+  config.critic_warmup_iterations = 0;
+  const auto run = [&](double target_kl) {
+    PpoConfig c = config;
+    c.target_kl = target_kl;
+    PpoTrainer trainer(c, 1, 1);
+    Rng starts(7);
+    NormalSampler noise(8);
+    const PpoStats s = trainer.update(collect(Lqr(), trainer.actor(), starts, noise, 8));
+    return std::pair(s, trainer.actor().parameters());
+  };
+  const auto [full, full_actor] = run(0.0);
+  EXPECT_EQ(full.minibatch_steps, config.epochs * config.minibatch_count);
+  const auto [limited, limited_actor] = run(1e-9);
+  // The first minibatch sees the sampling policy itself (KL 0) and steps; the next one stops.
+  EXPECT_EQ(limited.minibatch_steps, 1);
+  EXPECT_NEAR(limited.approx_kl, 0.0, 1e-9);
+  EXPECT_NE(limited_actor, full_actor);
+  const auto [loose, loose_actor] = run(10.0);
+  EXPECT_EQ(loose.minibatch_steps, full.minibatch_steps);
+  EXPECT_EQ(loose_actor, full_actor);
+}
+
 // The paper's networks from the defaults file: the residual starts at exactly 0 for any input.
 TEST(PpoTrainer, DefaultNetworksStartWithAZeroResidual) {
   const PpoConfig config = load_ppo_config(ECO_SOURCE_DIR "/configs/training/ppo-defaults.yaml");
