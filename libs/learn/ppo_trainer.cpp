@@ -157,7 +157,7 @@ PpoStats PpoTrainer::update(const RolloutBatch& batch) {
   }
   const Eigen::RowVectorXf final_values = values(finals);
   const AdvantageEstimate gae =
-      estimate_advantages(batch.rewards, step_values, batch.segments,
+      estimate_advantages(batch.rewards, batch.durations, step_values, batch.segments,
                           {final_values.data(), static_cast<std::size_t>(final_values.size())},
                           config_.gamma, config_.gae_lambda);
   stats.explained_variance = explained_variance(step_values, gae.returns);

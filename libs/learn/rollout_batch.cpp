@@ -6,8 +6,8 @@
 namespace eco::learn {
 namespace {
 
-constexpr float kMagic = 19538.0f;  // "LR"
-constexpr float kVersion = 1.0f;
+constexpr float kMagic = 19538.0f;        // "LR"
+constexpr float kVersion = 2.0f;          // 2: with durations
 constexpr double kMaxCount = 16777216.0;  // 2^24: every integer below is exact in float
 
 bool all_finite(const std::vector<float>& v) {
@@ -72,6 +72,7 @@ void RolloutBatch::add_step(std::span<const float> observation, std::span<const 
   actions.insert(actions.end(), action.begin(), action.end());
   log_probs.push_back(log_prob);
   rewards.push_back(reward);
+  durations.push_back(1.0f);
 }
 
 void RolloutBatch::add_step(std::span<const float> observation, std::span<const float> action,
@@ -96,6 +97,7 @@ void RolloutBatch::append(const RolloutBatch& other) {
   actions.insert(actions.end(), other.actions.begin(), other.actions.end());
   log_probs.insert(log_probs.end(), other.log_probs.begin(), other.log_probs.end());
   rewards.insert(rewards.end(), other.rewards.begin(), other.rewards.end());
+  durations.insert(durations.end(), other.durations.begin(), other.durations.end());
   values.insert(values.end(), other.values.begin(), other.values.end());
   segments.insert(segments.end(), other.segments.begin(), other.segments.end());
 }
@@ -109,12 +111,20 @@ void validate(const RolloutBatch& b) {
   check_length(b.observations.size(), n * obs, "observations");
   check_length(b.actions.size(), n * static_cast<std::size_t>(b.action_size), "actions");
   check_length(b.log_probs.size(), n, "log_probs");
+  check_length(b.durations.size(), n, "durations");
   if (!b.values.empty()) check_length(b.values.size(), n, "values");
   check_finite(b.observations, "observations");
   check_finite(b.actions, "actions");
   check_finite(b.log_probs, "log_probs");
   check_finite(b.rewards, "rewards");
   check_finite(b.values, "values");
+  for (std::size_t i = 0; i < n; ++i) {
+    const float d = b.durations[i];
+    if (!(d >= 1.0f) || d > kMaxCount || std::floor(d) != d) {
+      throw BatchError("rollout batch: step " + std::to_string(i) + " spans " + std::to_string(d) +
+                       " environment steps, expected a whole number >= 1");
+    }
+  }
   std::size_t covered = 0;
   for (std::size_t i = 0; i < b.segments.size(); ++i) {
     const Segment& s = b.segments[i];
@@ -153,7 +163,8 @@ std::vector<float> serialize(const RolloutBatch& b) {
                             as_float(b.step_count()),
                             as_float(b.segments.size()),
                             b.values.empty() ? 0.0f : 1.0f};
-  for (const auto* part : {&b.observations, &b.actions, &b.log_probs, &b.rewards, &b.values}) {
+  for (const auto* part :
+       {&b.observations, &b.actions, &b.log_probs, &b.rewards, &b.durations, &b.values}) {
     out.insert(out.end(), part->begin(), part->end());
   }
   for (const Segment& s : b.segments) {
@@ -181,6 +192,7 @@ RolloutBatch deserialize(std::span<const float> buffer) {
   b.actions = in.floats(n * static_cast<std::size_t>(b.action_size));
   b.log_probs = in.floats(n);
   b.rewards = in.floats(n);
+  b.durations = in.floats(n);
   if (has_values == 1) b.values = in.floats(n);
   for (std::size_t i = 0; i < segments; ++i) {
     Segment s;

@@ -1,5 +1,6 @@
 #include "rl/rollout.hpp"
 
+#include <cmath>
 #include <set>
 
 #include "rl/observation.hpp"
@@ -14,12 +15,13 @@ double step_reward(const RewardWeights& w, double v, double co2) {
   return r;
 }
 
-RolloutCollector::RolloutCollector(const Actor& actor, RewardWeights weights,
+RolloutCollector::RolloutCollector(const Actor& actor, RewardWeights weights, double gamma,
                                    const std::string& av_type, double step_s,
                                    const emissions::FleetEmissions& emissions,
                                    std::uint64_t sampler_seed)
     : actor_(actor),
       weights_(weights),
+      gamma_(gamma),
       av_type_(av_type),
       fleet_(av_type, step_s, actor.nominal_params().safe_following),
       emissions_(emissions),
@@ -40,6 +42,7 @@ void RolloutCollector::close(const std::string& id, learn::SegmentEnd end,
   for (std::size_t k = 0; k < o.rewards.size(); ++k) {
     batch_.add_step({o.observations.data() + k * kObservationSize, kObservationSize},
                     {o.actions.data() + k, 1}, o.log_probs[k], o.rewards[k]);
+    batch_.durations.back() = o.durations[k];
   }
   batch_.end_segment(end, {final_observation.data(), kObservationSize});
   open_.erase(it);
@@ -92,6 +95,7 @@ void RolloutCollector::before_step(double /*time_s*/) {
     open.actions.push_back(action_(0));
     open.log_probs.push_back(log_prob);
     open.rewards.push_back(0.0F);  // set after the step
+    open.durations.push_back(1.0F);
     pending_.push_back({id, p.speed_m_s, false});
     ++decisions_;
   }
@@ -160,9 +164,14 @@ void RolloutCollector::after_step() {
     }
   }
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    float& last = open_.at(ids[i]).rewards.back();
-    last = pending_[i].driver_model ? last + static_cast<float>(rewards[i])
-                                    : static_cast<float>(rewards[i]);
+    Open& o = open_.at(ids[i]);
+    if (pending_[i].driver_model) {
+      // The span's k-th step (k = its duration so far) is k steps after the decision.
+      o.rewards.back() += static_cast<float>(std::pow(gamma_, o.durations.back()) * rewards[i]);
+      o.durations.back() += 1.0F;
+    } else {
+      o.rewards.back() = static_cast<float>(rewards[i]);
+    }
   }
   pending_.clear();
 }

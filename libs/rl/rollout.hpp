@@ -40,11 +40,14 @@ struct RewardWeights {
 // r = speed · v + co2_g · e − the stop penalty.
 double step_reward(const RewardWeights& weights, double speed_m_s, double co2_g_per_s);
 
+// Collects the AVs' decisions as steps of a learn::RolloutBatch. A step the driver model drives
+// on after a decision (MRTL's IDM mode, a permissive green) lengthens that decision's span: its
+// reward enters discounted by `gamma` (the learner's) to the power of its place in the span.
 class RolloutCollector final : public sumo::AvController {
  public:
-  RolloutCollector(const Actor& actor, RewardWeights weights, const std::string& av_type,
-                   double step_s, const emissions::FleetEmissions& emissions,
-                   std::uint64_t sampler_seed);
+  RolloutCollector(const Actor& actor, RewardWeights weights, double gamma,
+                   const std::string& av_type, double step_s,
+                   const emissions::FleetEmissions& emissions, std::uint64_t sampler_seed);
   void before_step(double time_s) override;
   void after_step() override;
   // Closes every open segment (truncated at the episode's end) and hands the batch over.
@@ -54,13 +57,13 @@ class RolloutCollector final : public sumo::AvController {
 
  private:
   struct Open {
-    std::vector<float> observations, actions, log_probs, rewards;
+    std::vector<float> observations, actions, log_probs, rewards, durations;
   };
   struct Pending {
     std::string vehicle_id;
     double speed_before = 0.0;
-    // The driver model drove this step (MRTL's IDM mode, a permissive green): its reward accrues
-    // to the AV's last action, whose consequence it is.
+    // The driver model drove this step (MRTL's IDM mode, a permissive green): its reward accrues,
+    // discounted, to the AV's last action, whose consequence it is.
     bool driver_model = false;
   };
   void close(const std::string& vehicle_id, learn::SegmentEnd end,
@@ -72,6 +75,7 @@ class RolloutCollector final : public sumo::AvController {
 
   const Actor& actor_;
   RewardWeights weights_;
+  double gamma_;
   std::string av_type_;
   sumo::AvFleet fleet_;
   sumo::TrafficLights lights_;

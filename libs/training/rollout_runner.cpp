@@ -3,10 +3,11 @@
 namespace eco::training {
 
 RolloutRunner::RolloutRunner(const eval::EvalConfig& evaluation, rl::RewardWeights reward,
-                             std::string av_type)
+                             double gamma, std::string av_type)
     : timing_(evaluation.timing),
       permissive_stop_bound_(evaluation.permissive_stop_bound),
       reward_(reward),
+      gamma_(gamma),
       av_type_(std::move(av_type)),
       emissions_(emissions::FleetEmissions::from_config(evaluation.fleet_config)) {}
 
@@ -21,7 +22,7 @@ RolloutOutcome RolloutRunner::run(const TaskSpec& task, const rl::Actor& actor,
   spec.permissive_stop_bound = permissive_stop_bound_;
   spec.av_type = av_type_;
   spec.on_step = std::move(on_step);
-  rl::RolloutCollector collector(actor, reward_, av_type_, timing_.step_s, emissions_,
+  rl::RolloutCollector collector(actor, reward_, gamma_, av_type_, timing_.step_s, emissions_,
                                  task.sampler_seed);
   sumo::EpisodeRunner runner(simulation_, emissions_);
   RolloutOutcome out;

@@ -24,9 +24,10 @@ struct RolloutOutcome {
 class RolloutRunner {
  public:
   // `evaluation`: the episodes' timing, emission fleet and drivers, as an evaluation runs them.
-  // `av_type`: the SUMO vehicle type of the AVs (the generated suites' "av" by default; other
-  // networks name theirs).
-  RolloutRunner(const eval::EvalConfig& evaluation, rl::RewardWeights reward,
+  // `gamma`: the learner's discount, for the rewards within an action's span
+  // (rl::RolloutCollector). `av_type`: the SUMO vehicle type of the AVs (the generated suites' "av"
+  // by default; other networks name theirs).
+  RolloutRunner(const eval::EvalConfig& evaluation, rl::RewardWeights reward, double gamma,
                 std::string av_type = scenario::kAvType);
   // `on_step` runs after every step (a heartbeat); returning false abandons the episode.
   RolloutOutcome run(const TaskSpec& task, const rl::Actor& actor,
@@ -36,6 +37,7 @@ class RolloutRunner {
   sumo::EpisodeTiming timing_;
   bool permissive_stop_bound_;
   rl::RewardWeights reward_;
+  double gamma_;
   std::string av_type_;
   emissions::FleetEmissions emissions_;
   sumo::Simulation simulation_;

@@ -14,7 +14,7 @@ int run_rollout_bench(const training::TrainingConfig& config, const BenchOptions
   eval::EvalConfig evaluation = config.evaluation;
   evaluation.timing.horizon_s = o.horizon_s;
   const sumo::EpisodeTiming& timing = evaluation.timing;
-  training::RolloutRunner runner(evaluation, config.reward, o.av_type);
+  training::RolloutRunner runner(evaluation, config.reward, config.ppo.gamma, o.av_type);
   learn::PpoConfig ppo = config.ppo;
   // An untrained actor of the configured size costs what a trained one does; a non-zero last
   // layer keeps MRTL's residual from being a constant zero.

@@ -25,7 +25,7 @@ WorkerNode::WorkerNode(const training::TrainingConfig& config, std::string worke
       tasks_(participant_, dds::topics::kRolloutTask),
       chunks_(participant_, dds::topics::kRolloutChunk),
       status_(participant_, dds::topics::kWorkerStatus),
-      runner_(config.evaluation, config.reward) {}
+      runner_(config.evaluation, config.reward, config.ppo.gamma) {}
 
 void WorkerNode::absorb_weights() {
   for (const auto& w : weights_.take()) {

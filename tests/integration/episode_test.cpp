@@ -634,13 +634,63 @@ TEST(Safety, ARolloutRecordsNoActionAtAPermissiveGreen) {
   for (const char state : {'g', 'G'}) {
     auto cross = crossroads(std::string("rollout_") + state, 28, 200, state, 'r');
     ASSERT_FALSE(::testing::Test::HasFailure());
-    rl::RolloutCollector collector(actor, rl::RewardWeights{}, "av", 0.5, emissions, 1);
+    rl::RolloutCollector collector(actor, rl::RewardWeights{}, 0.99, "av", 0.5, emissions, 1);
     runner.run(cross.spec, &collector);
     decisions[state] = collector.decisions();
     fs::remove_all(cross.dir);
   }
   EXPECT_EQ(decisions['g'], 0);
   EXPECT_GT(decisions['G'], 10);
+}
+
+// An MRTL AV decides on its protected green; once the green turns permissive the driver model
+// drives it to the junction. Those steps lengthen its last decision's span, their rewards
+// discounted by gamma within it: the same episode (the same sampled actions) booked with
+// gamma 0 and 1 has the same steps and durations, and differs only in the rewards of the
+// decisions that span more than one environment step.
+TEST(Rollout, BooksTheDriverModelsStepsIntoTheLastDecisionDiscounted) {
+  learn::PpoConfig ppo;
+  ppo.actor_hidden = {8};
+  const rl::Actor actor(rl::PolicyKind::mrtl, learn::make_actor(ppo, rl::kObservationSize, 1),
+                        learn::ObservationNormalizer(rl::kObservationSize),
+                        control::NominalParams{});
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  auto cross = crossroads("rollout_span", 28, 100, 'G', 'r');
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  cross.spec.on_step = [] {
+    const char v_state = libsumo::Simulation::getTime() < 36.0 ? 'G' : 'g';
+    for (const auto& tls : libsumo::TrafficLight::getIDList()) {
+      std::string state;
+      for (const auto& links : libsumo::TrafficLight::getControlledLinks(tls)) {
+        state += !links.empty() && links.front().fromLane.starts_with("in_") ? v_state : 'r';
+      }
+      libsumo::TrafficLight::setRedYellowGreenState(tls, state);
+    }
+    return true;
+  };
+  std::map<double, learn::RolloutBatch> booked;
+  for (const double gamma : {0.0, 1.0}) {
+    rl::RolloutCollector collector(actor, rl::RewardWeights{}, gamma, "av", 0.5, emissions, 1);
+    runner.run(cross.spec, &collector);
+    booked[gamma] = collector.finish();
+  }
+  const learn::RolloutBatch& once = booked[0.0];
+  const learn::RolloutBatch& summed = booked[1.0];
+  ASSERT_GT(once.step_count(), 5u);
+  EXPECT_EQ(once.durations, summed.durations);
+  EXPECT_EQ(once.observations, summed.observations);
+  int spanning = 0;
+  for (std::size_t i = 0; i < once.step_count(); ++i) {
+    if (once.durations[i] == 1.0f) {
+      EXPECT_EQ(once.rewards[i], summed.rewards[i]) << i;
+    } else {
+      ++spanning;
+      EXPECT_NE(once.rewards[i], summed.rewards[i]) << i;
+    }
+  }
+  EXPECT_GE(spanning, 1);
+  fs::remove_all(cross.dir);
 }
 
 // The light turns yellow, then red, as v (10 m/s) comes within 15 m of the stop line: still room

@@ -21,7 +21,10 @@ RolloutBatch example(bool with_values) {
     } else {
       b.add_step(obs[i], act[i], -1.0f - i, 0.5f * i);
     }
-    if (i == 1) b.end_segment(SegmentEnd::terminal, std::vector<float>{0, 0, 0});
+    if (i == 1) {
+      b.durations.back() = 3;  // the driver model drove on for two more environment steps
+      b.end_segment(SegmentEnd::terminal, std::vector<float>{0, 0, 0});
+    }
   }
   b.end_segment(SegmentEnd::truncated, std::vector<float>{-1, -2, -3});
   return b;
@@ -34,6 +37,7 @@ void expect_same(const RolloutBatch& a, const RolloutBatch& b) {
   EXPECT_EQ(a.actions, b.actions);
   EXPECT_EQ(a.log_probs, b.log_probs);
   EXPECT_EQ(a.rewards, b.rewards);
+  EXPECT_EQ(a.durations, b.durations);
   EXPECT_EQ(a.values, b.values);
   ASSERT_EQ(a.segments.size(), b.segments.size());
   for (std::size_t i = 0; i < a.segments.size(); ++i) {
@@ -49,8 +53,9 @@ TEST(RolloutBatch, BuildsSegmentsAndRoundTripsThroughFloats) {
     ASSERT_EQ(b.segments.size(), 2u);
     EXPECT_EQ(b.segments[0].step_count, 2u);
     EXPECT_EQ(b.segments[1].step_count, 1u);
+    EXPECT_EQ(b.durations, (std::vector<float>{1, 3, 1}));
     const std::vector<float> flat = serialize(b);
-    EXPECT_EQ(flat.size(), 7 + 3 * 3 + 3 * 2 + 3 + 3 + (with_values ? 3 : 0) + 2 * (2 + 3));
+    EXPECT_EQ(flat.size(), 7 + 3 * 3 + 3 * 2 + 3 + 3 + 3 + (with_values ? 3 : 0) + 2 * (2 + 3));
     expect_same(deserialize(flat), b);
   }
 }
@@ -83,7 +88,7 @@ TEST(RolloutBatch, DeserializeRefusesDamagedBuffers) {
   bad[0] = 1;
   refuses(bad, "magic");
   bad = good;
-  bad[1] = 2;
+  bad[1] = 1;  // before durations
   refuses(bad, "version");
   bad = good;
   bad[4] = 2.5f;  // step count not whole
@@ -95,10 +100,13 @@ TEST(RolloutBatch, DeserializeRefusesDamagedBuffers) {
   bad[7 + 9 + 6 + 3 + 1] = std::numeric_limits<float>::infinity();  // a reward
   refuses(bad, "rewards are not finite");
   bad = good;
-  bad[7 + 9 + 6 + 9] = 3;  // the first segment claims 3 steps
+  bad[7 + 9 + 6 + 3 + 3 + 1] = 0.5f;  // a duration
+  refuses(bad, "step 1 spans");
+  bad = good;
+  bad[7 + 9 + 6 + 12] = 3;  // the first segment claims 3 steps
   refuses(bad, "segments cover 4 of 3 steps");
   bad = good;
-  bad[7 + 9 + 6 + 9 + 1] = 2;  // end flag
+  bad[7 + 9 + 6 + 12 + 1] = 2;  // end flag
   refuses(bad, "end flag");
 }
 
