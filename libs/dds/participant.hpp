@@ -46,7 +46,8 @@ class Participant {
   // releases the samples of a writer being deleted while its periodic heartbeat may still walk
   // them, and a heartbeat caught there spins forever holding the writer's lock (seen with a
   // keyed writer whose killed reader was still matched). An empty history leaves it nothing to
-  // walk. Whatever a caller wants delivered it waits for before (Writer::wait_acknowledged).
+  // walk. A caller that wants its last samples delivered waits for them first
+  // (Writer::wait_acknowledged).
   void delete_writer(eprosima::fastdds::dds::DataWriter* writer);
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
 
