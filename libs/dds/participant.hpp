@@ -42,14 +42,14 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic(const std::string& name,
                                        eprosima::fastdds::dds::TypeSupport type);
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
   // Deletes a writer of this participant's publisher, its history emptied first: Fast DDS 2.9
   // releases the samples of a writer being deleted while its periodic heartbeat may still walk
   // them, and a heartbeat caught there spins forever holding the writer's lock (seen with a
-  // keyed writer whose killed reader was still matched). An empty history leaves it nothing to
-  // walk. A caller that wants its last samples delivered waits for them first
+  // writer whose killed reader was still matched). An empty history leaves it nothing to walk.
+  // A caller that wants its last samples delivered waits for them first
   // (Writer::wait_acknowledged).
   void delete_writer(eprosima::fastdds::dds::DataWriter* writer);
-  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
 
  private:
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;

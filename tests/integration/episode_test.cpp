@@ -351,6 +351,17 @@ struct Crossroads {
   sumo::EpisodeSpec spec;
 };
 
+// The crossroads' signals: `v_state` for the links from the approach `in`, `f_state` for the rest.
+void set_crossroads_signals(char v_state, char f_state) {
+  for (const auto& tls : libsumo::TrafficLight::getIDList()) {
+    std::string state;
+    for (const auto& links : libsumo::TrafficLight::getControlledLinks(tls)) {
+      state += !links.empty() && links.front().fromLane.starts_with("in_") ? v_state : f_state;
+    }
+    libsumo::TrafficLight::setRedYellowGreenState(tls, state);
+  }
+}
+
 Crossroads crossroads(const std::string& name, double v_depart_s, double v_depart_pos_m,
                       char v_state, char f_state, int road_lanes = 1) {
   Crossroads cross{temp_dir(name), {}};
@@ -381,13 +392,7 @@ Crossroads crossroads(const std::string& name, double v_depart_s, double v_depar
   cross.spec.av_type = "av";
   cross.spec.timing = {0.5, 25.0, 100.0};
   cross.spec.on_step = [v_state, f_state] {
-    for (const auto& tls : libsumo::TrafficLight::getIDList()) {
-      std::string state;
-      for (const auto& links : libsumo::TrafficLight::getControlledLinks(tls)) {
-        state += !links.empty() && links.front().fromLane.starts_with("in_") ? v_state : f_state;
-      }
-      libsumo::TrafficLight::setRedYellowGreenState(tls, state);
-    }
+    set_crossroads_signals(v_state, f_state);
     return true;
   };
   return cross;
@@ -619,15 +624,19 @@ TEST(Safety, ADriverWaitingAtAPermissiveLineStaysBehindIt) {
   fs::remove_all(dir);
 }
 
+// An actor of a small untrained network: the mean of its residual (MRTL) or action (MTL) is 0.
+rl::Actor untrained_actor(rl::PolicyKind kind) {
+  learn::PpoConfig ppo;
+  ppo.actor_hidden = {8};
+  return rl::Actor(kind, learn::make_actor(ppo, rl::kObservationSize, 1),
+                   learn::ObservationNormalizer(rl::kObservationSize), control::NominalParams{});
+}
+
 // In training, too: an MTL actor's AV approaching a permissive green all the way to the junction
 // takes no decision there (its action would have no consequence), and one approaching a
 // protected green decides every step.
 TEST(Safety, ARolloutRecordsNoActionAtAPermissiveGreen) {
-  learn::PpoConfig ppo;
-  ppo.actor_hidden = {8};
-  const rl::Actor actor(rl::PolicyKind::mtl, learn::make_actor(ppo, rl::kObservationSize, 1),
-                        learn::ObservationNormalizer(rl::kObservationSize),
-                        control::NominalParams{});
+  const rl::Actor actor = untrained_actor(rl::PolicyKind::mtl);
   auto emissions = fleet_emissions();
   sumo::EpisodeRunner runner(simulation(), emissions);
   std::map<char, long> decisions;
@@ -649,24 +658,13 @@ TEST(Safety, ARolloutRecordsNoActionAtAPermissiveGreen) {
 // gamma 0 and 1 has the same steps and durations, and differs only in the rewards of the
 // decisions that span more than one environment step.
 TEST(Rollout, BooksTheDriverModelsStepsIntoTheLastDecisionDiscounted) {
-  learn::PpoConfig ppo;
-  ppo.actor_hidden = {8};
-  const rl::Actor actor(rl::PolicyKind::mrtl, learn::make_actor(ppo, rl::kObservationSize, 1),
-                        learn::ObservationNormalizer(rl::kObservationSize),
-                        control::NominalParams{});
+  const rl::Actor actor = untrained_actor(rl::PolicyKind::mrtl);
   auto emissions = fleet_emissions();
   sumo::EpisodeRunner runner(simulation(), emissions);
   auto cross = crossroads("rollout_span", 28, 100, 'G', 'r');
   ASSERT_FALSE(::testing::Test::HasFailure());
   cross.spec.on_step = [] {
-    const char v_state = libsumo::Simulation::getTime() < 36.0 ? 'G' : 'g';
-    for (const auto& tls : libsumo::TrafficLight::getIDList()) {
-      std::string state;
-      for (const auto& links : libsumo::TrafficLight::getControlledLinks(tls)) {
-        state += !links.empty() && links.front().fromLane.starts_with("in_") ? v_state : 'r';
-      }
-      libsumo::TrafficLight::setRedYellowGreenState(tls, state);
-    }
+    set_crossroads_signals(libsumo::Simulation::getTime() < 36.0 ? 'G' : 'g', 'r');
     return true;
   };
   std::map<double, learn::RolloutBatch> booked;
