@@ -55,18 +55,32 @@ void RolloutCollector::before_step(double /*time_s*/) {
   }
   const auto ids = fleet_.controllable();
   const std::set<std::string> present(ids.begin(), ids.end());
-  // AVs no longer controllable have passed their last signal: their task is over.
+  // AVs no longer controllable have passed their last signal: their task is over, and with the
+  // trip span their segment runs on, the driver model's, until they leave the network.
   const Eigen::VectorXf none = Eigen::VectorXf::Zero(kObservationSize);
+  pending_.clear();
   std::vector<std::string> done;
   for (const auto& [id, o] : open_) {
-    if (!present.contains(id)) done.push_back(id);
+    if (present.contains(id)) continue;
+    if (weights_.span == RewardSpan::trip) {
+      try {
+        pending_.push_back({id, sumo::api().vehicle.getSpeed(id), true});
+        crossed_.insert(id);
+        continue;
+      } catch (const libsumo::TraCIException&) {
+        // left the network: the trip is over
+      }
+    }
+    done.push_back(id);
   }
-  for (const auto& id : done) close(id, learn::SegmentEnd::terminal, none);
+  for (const auto& id : done) {
+    close(id, learn::SegmentEnd::terminal, none);
+    crossed_.erase(id);
+  }
   if (ids.empty()) return;
 
   const auto spat = lights_.spat(tick_++);
   const double now = sumo::api().simulation.getTime();
-  pending_.clear();
   for (const auto& id : ids) {
     const control::Perception p = sumo::perceive_with_spat(id, spat, now);
     const Observed o = observe(p, actor_.nominal_params());
@@ -182,6 +196,12 @@ learn::RolloutBatch RolloutCollector::finish() {
   std::vector<std::string> ids;
   for (const auto& [id, o] : open_) ids.push_back(id);
   for (const auto& id : ids) {
+    if (crossed_.contains(id)) {
+      // Past its line there is no decision state to bootstrap from: the rest of the trip that
+      // the episode cuts off is left out.
+      close(id, learn::SegmentEnd::terminal, Eigen::VectorXf::Zero(kObservationSize));
+      continue;
+    }
     try {
       const control::Perception p = sumo::perceive_with_spat(id, spat, now);
       close(id, learn::SegmentEnd::truncated, observe(p, actor_.nominal_params()).raw);
@@ -189,6 +209,7 @@ learn::RolloutBatch RolloutCollector::finish() {
       close(id, learn::SegmentEnd::terminal, Eigen::VectorXf::Zero(kObservationSize));
     }
   }
+  crossed_.clear();
   return std::move(batch_);
 }
 

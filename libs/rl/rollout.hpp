@@ -4,10 +4,13 @@
 // paper's reward r_i = w_speed · v_i + w_co2 · e_i (e_i in g/s, NeuralMOVES). A segment ends
 // terminal when the AV passes its last signal (its task is done) and truncated where control
 // pauses (a lane change, the signal out of sight) or the episode ends, so the critic bootstraps
-// there. Observations in the batch are raw: the trainer normalises them with the normaliser the
-// actor used, then folds them into the next version's normaliser.
+// there. With RewardSpan::trip the AV's last decision before its line also carries the rest of
+// its trip (the driver model's steps to the network's exit), and the segment ends there.
+// Observations in the batch are raw: the trainer normalises them with the normaliser the actor
+// used, then folds them into the next version's normaliser.
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -27,6 +30,12 @@ namespace eco::rl {
 // behind it, which the ego reward leaves out.
 enum class RewardCredit { ego, lane };
 
+// How far an AV's rewards reach. stop_line: until it passes its last signal, where its task ends.
+// trip: on to the network's exit, booked to its last decision, so that the acceleration back to
+// the speed limit after a slow crossing, which the evaluation's CO2 per vehicle counts, is
+// charged to the approach that caused it.
+enum class RewardSpan { stop_line, trip };
+
 struct RewardWeights {
   double speed = 1.0;    // per m/s
   double co2_g = -7.57;  // per g/s of CO2 (the paper's w1)
@@ -35,6 +44,7 @@ struct RewardWeights {
   double stop_penalty = 0.0;
   double stop_threshold_m_s = 1.0;
   RewardCredit credit = RewardCredit::ego;
+  RewardSpan span = RewardSpan::stop_line;
 };
 
 // r = speed · v + co2_g · e − the stop penalty.
@@ -87,6 +97,8 @@ class RolloutCollector final : public sumo::AvController {
   learn::MlpWorkspace workspace_;
   Eigen::VectorXf input_, action_;
   std::map<std::string, Open> open_;  // ordered: the batch is the same on every run
+  // Open segments of AVs past their last signal (RewardSpan::trip), driven by SUMO to the exit.
+  std::set<std::string> crossed_;
   std::vector<Pending> pending_;
   std::map<std::string, std::size_t> emission_group_of_;  // vehicle → batch group, by its type
   learn::RolloutBatch batch_;

@@ -41,6 +41,9 @@ TrainingConfig load_training_config(const std::filesystem::path& file) {
   c.reward.credit = reward.choice_or("credit", {"ego", "lane"}, "ego") == "lane"
                         ? rl::RewardCredit::lane
                         : rl::RewardCredit::ego;
+  c.reward.span = reward.choice_or("span", {"stop_line", "trip"}, "stop_line") == "trip"
+                      ? rl::RewardSpan::trip
+                      : rl::RewardSpan::stop_line;
   reward.reject_unknown_keys();
 
   // PPO hyperparameters inline, or shared by several runs in a file of their own.

@@ -691,6 +691,51 @@ TEST(Rollout, BooksTheDriverModelsStepsIntoTheLastDecisionDiscounted) {
   fs::remove_all(cross.dir);
 }
 
+// With the trip span, an AV's last decision before its line also carries the rest of its trip:
+// the same episode booked both ways has the same decisions, and only the last step of the AV's
+// segment differs, lengthened by exactly the steps the driver model drove it past its line to
+// the network's exit, whose rewards (cruising at 10 m/s, below zero) lower its own.
+TEST(Rollout, TheTripSpanBooksTheRestOfTheTripIntoTheLastDecision) {
+  const rl::Actor actor = untrained_actor(rl::PolicyKind::mrtl);
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  auto cross = crossroads("rollout_trip", 28, 100, 'G', 'r');
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  std::map<rl::RewardSpan, learn::RolloutBatch> booked;
+  std::map<rl::RewardSpan, int> past_line;  // steps that start with v past its line, on the road
+  for (const rl::RewardSpan span : {rl::RewardSpan::stop_line, rl::RewardSpan::trip}) {
+    cross.spec.on_step = [&past_line, span] {
+      set_crossroads_signals('G', 'r');
+      if (in_network("v") && libsumo::Vehicle::getNextTLS("v").empty()) ++past_line[span];
+      return true;
+    };
+    rl::RewardWeights weights;
+    weights.span = span;
+    rl::RolloutCollector collector(actor, weights, 1.0, "av", 0.5, emissions, 1);
+    runner.run(cross.spec, &collector);
+    booked[span] = collector.finish();
+  }
+  const learn::RolloutBatch& line = booked[rl::RewardSpan::stop_line];
+  const learn::RolloutBatch& trip = booked[rl::RewardSpan::trip];
+  ASSERT_EQ(line.segments.size(), 1u);
+  ASSERT_EQ(trip.segments.size(), 1u);
+  EXPECT_EQ(line.segments[0].end, learn::SegmentEnd::terminal);
+  EXPECT_EQ(trip.segments[0].end, learn::SegmentEnd::terminal);
+  ASSERT_GT(line.step_count(), 5u);
+  EXPECT_EQ(line.observations, trip.observations);
+  EXPECT_EQ(line.actions, trip.actions);
+  const std::size_t last = line.step_count() - 1;
+  for (std::size_t i = 0; i < last; ++i) {
+    EXPECT_EQ(line.durations[i], trip.durations[i]) << i;
+    EXPECT_EQ(line.rewards[i], trip.rewards[i]) << i;
+  }
+  EXPECT_EQ(past_line[rl::RewardSpan::stop_line], past_line[rl::RewardSpan::trip]);
+  EXPECT_GT(past_line[rl::RewardSpan::trip], 10);  // the 100 m beyond the junction
+  EXPECT_EQ(trip.durations[last], line.durations[last] + past_line[rl::RewardSpan::trip]);
+  EXPECT_LT(trip.rewards[last], line.rewards[last]);
+  fs::remove_all(cross.dir);
+}
+
 // The light turns yellow, then red, as v (10 m/s) comes within 15 m of the stop line: still room
 // to stop braking at 4.5 m/s² (11 m), so SUMO's drivers stop; its IDM does so at up to its
 // emergency deceleration (9 m/s²). An AV left to that IDM brakes no harder than the AVs plan to.
