@@ -1,29 +1,30 @@
 #pragma once
-// Optional reward scaling: rewards are divided by the running standard deviation of the
-// discounted return, so the critic's targets keep a similar scale whatever the reward units.
-// Each parallel environment keeps its own discounted return; the moments are shared and, like
-// the observation normaliser's, mergeable across workers.
-#include <vector>
-
+// Optional reward scaling (ppo.scale_rewards; SB3's VecNormalize norm_reward): rewards are
+// divided by the running standard deviation of the discounted return, so the critic's targets
+// keep a similar scale whatever the reward units. Each segment of a batch is one stream of
+// returns from 0, ret_k = γ^d(k−1) · ret_(k−1) + r_k with d the environment steps a step spans
+// (the semi-MDP discount of learn/gae.hpp). The moments run on across batches and are the
+// learner's to checkpoint.
+#include "learn/rollout_batch.hpp"
 #include "learn/running_moments.hpp"
 
 namespace eco::learn {
 
 class RewardScaler {
  public:
-  RewardScaler(double gamma, std::size_t env_count, double epsilon = 1e-8);
+  explicit RewardScaler(double gamma, double epsilon = 1e-8);
 
-  // Accumulates env's discounted return and returns reward / std(return). `episode_end` resets
-  // that env's return after this reward.
-  float scale(std::size_t env, float reward, bool episode_end);
+  // Adds the batch's discounted returns to the moments, then divides each of its rewards by
+  // their standard deviation.
+  void scale(RolloutBatch& batch);
 
   const RunningMoments& moments() const { return moments_; }
-  void merge(const RunningMoments& worker) { moments_.add(worker); }
+  // Restores saved moments (a checkpoint); throws std::invalid_argument if not one feature.
+  void restore(RunningMoments moments);
 
  private:
   double gamma_;
   double epsilon_;
-  std::vector<double> returns_;
   RunningMoments moments_{1};
 };
 

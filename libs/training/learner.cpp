@@ -16,6 +16,30 @@ constexpr const char* kOptimizerFile = "optimizer.bin";
 // The normaliser's exact moments (the policy file holds variances, which do not restore the
 // sums of squares bit for bit): doubles, native byte order, as RunningMoments::to_flat.
 constexpr const char* kNormalizerFile = "normalizer.bin";
+// The reward scaler's moments of the discounted return, in the same form.
+constexpr const char* kRewardMomentsFile = "reward_moments.bin";
+
+void write_moments(const std::filesystem::path& file, const learn::RunningMoments& moments) {
+  const std::vector<double> flat = moments.to_flat();
+  write_file_atomically(
+      file, std::string(reinterpret_cast<const char*>(flat.data()), flat.size() * sizeof(double)));
+}
+
+learn::RunningMoments read_moments(const std::filesystem::path& file, Eigen::Index size) {
+  const std::string bytes = read_text_file(file);
+  const std::size_t expected = (1 + 2 * static_cast<std::size_t>(size)) * sizeof(double);
+  if (bytes.size() != expected) {
+    throw std::runtime_error(file.string() + ": " + std::to_string(bytes.size()) +
+                             " bytes, expected " + std::to_string(expected));
+  }
+  std::vector<double> flat(bytes.size() / sizeof(double));
+  std::memcpy(flat.data(), bytes.data(), bytes.size());
+  try {
+    return learn::RunningMoments::from_flat(flat);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
+}
 
 // Normalises a batch's raw observations in place with the normaliser its actions were sampled
 // under, so the log-probabilities in the batch stay those of the same inputs.
@@ -37,7 +61,8 @@ void normalise(learn::RolloutBatch& batch, const learn::ObservationNormalizer& n
 Learner::Learner(const TrainingConfig& config)
     : config_(config),
       ppo_(config.ppo, rl::kObservationSize, 1),
-      normalizer_(rl::kObservationSize, {config.ppo.observation_clip, 1e-8}) {}
+      normalizer_(rl::kObservationSize, {config.ppo.observation_clip, 1e-8}),
+      reward_scaler_(config.ppo.gamma) {}
 
 learn::PolicyBundle Learner::policy(bool with_critic) const {
   learn::PolicyBundle b = ppo_.snapshot(std::string(rl::to_string(config_.kind)), normalizer_);
@@ -80,6 +105,7 @@ IterationReport Learner::update(const std::vector<TaskResult>& results, double r
                                         static_cast<Eigen::Index>(batch.step_count()));
   if (config_.ppo.normalize_observations) normalise(batch, normalizer_);
   for (float& r : batch.rewards) r = static_cast<float>(r * config_.reward_scale);
+  if (config_.ppo.scale_rewards) reward_scaler_.scale(batch);
   report.ppo = ppo_.update(batch);
   // The next version normalises with what this iteration saw as well.
   if (config_.ppo.normalize_observations && raw.cols() > 0) normalizer_.update(raw);
@@ -94,10 +120,8 @@ void Learner::save_checkpoint(const std::filesystem::path& dir) const {
   std::filesystem::create_directories(staging);
   learn::save_policy_file(staging / kPolicyFile, policy(true));
   write_file_atomically(staging / kOptimizerFile, ppo_.optimizer_state());
-  const std::vector<double> moments = normalizer_.moments().to_flat();
-  write_file_atomically(
-      staging / kNormalizerFile,
-      std::string(reinterpret_cast<const char*>(moments.data()), moments.size() * sizeof(double)));
+  write_moments(staging / kNormalizerFile, normalizer_.moments());
+  write_moments(staging / kRewardMomentsFile, reward_scaler_.moments());
   std::filesystem::remove_all(dir);
   std::filesystem::rename(staging, dir);
 }
@@ -112,19 +136,20 @@ void Learner::load_checkpoint(const std::filesystem::path& dir) {
   if (!saved.critic) throw std::runtime_error(dir.string() + ": checkpoint without a critic");
   ppo_.restore(saved.actor, *saved.critic, read_text_file(dir / kOptimizerFile),
                saved.policy_version);
-  const std::string bytes = read_text_file(dir / kNormalizerFile);
-  std::vector<double> moments(bytes.size() / sizeof(double));
-  if (bytes.size() != (1 + 2 * rl::kObservationSize) * sizeof(double)) {
-    throw std::runtime_error((dir / kNormalizerFile).string() + ": " +
-                             std::to_string(bytes.size()) + " bytes, expected " +
-                             std::to_string((1 + 2 * rl::kObservationSize) * sizeof(double)));
-  }
-  std::memcpy(moments.data(), bytes.data(), bytes.size());
+  const std::filesystem::path normalizer_file = dir / kNormalizerFile;
   try {
-    normalizer_ = learn::ObservationNormalizer(learn::RunningMoments::from_flat(moments),
+    normalizer_ = learn::ObservationNormalizer(read_moments(normalizer_file, rl::kObservationSize),
                                                saved.normalizer.settings());
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error((dir / kNormalizerFile).string() + ": " + e.what());
+    throw std::runtime_error(normalizer_file.string() + ": " + e.what());
+  }
+  // A checkpoint without reward moments cannot resume a run that scales rewards exactly.
+  const std::filesystem::path reward_file = dir / kRewardMomentsFile;
+  if (std::filesystem::exists(reward_file)) {
+    reward_scaler_.restore(read_moments(reward_file, 1));
+  } else if (config_.ppo.scale_rewards) {
+    throw std::runtime_error(reward_file.string() +
+                             ": missing, and this run scales rewards (ppo.scale_rewards)");
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include "learn/policy_file.hpp"
 #include "learn/ppo_trainer.hpp"
+#include "learn/reward_scaler.hpp"
 #include "training/training_config.hpp"
 #include "training/wire.hpp"
 
@@ -50,6 +51,7 @@ class Learner {
   TrainingConfig config_;
   learn::PpoTrainer ppo_;
   learn::ObservationNormalizer normalizer_;
+  learn::RewardScaler reward_scaler_;  // used with ppo.scale_rewards
 };
 
 }  // namespace eco::training

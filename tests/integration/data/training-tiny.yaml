@@ -20,6 +20,7 @@ ppo:
   zero_init_last_actor_layer: true
   initial_log_std: -1.0
   critic_warmup_iterations: 1
+  scale_rewards: true   # so that resuming covers the reward scaler's checkpointed moments
 workers:
   local: 2
   timeout_s: 10

@@ -102,24 +102,40 @@ TEST(ObservationNormalizer, StandardisesClipsAndPassesThroughBeforeData) {
   EXPECT_THROW(norm.normalize(Eigen::MatrixXf::Zero(3, 1), out), std::invalid_argument);
 }
 
-// With a constant reward r and gamma, the discounted returns are r, r(1+g), r(1+g+g^2), ...;
-// the scaled reward is r over their running standard deviation.
-TEST(RewardScaler, DividesByTheStdOfTheDiscountedReturn) {
-  RewardScaler scaler(0.5, 2);
-  std::vector<double> returns;
-  double ret = 0, last = 0;
-  for (int t = 0; t < 6; ++t) {
-    ret = 0.5 * ret + 2.0;
-    returns.push_back(ret);
-    last = scaler.scale(0, 2.0f, false);
+// Two segments with gamma 0.5: the first's rewards 2, 2, 2, its middle step spanning two
+// environment steps, so its returns are 2, 0.5·2 + 2 = 3 and 0.5²·3 + 2 = 2.75; the second's
+// return starts from 0: 1. Each reward is divided by the standard deviation of those four, and
+// the moments run on into the next batch.
+TEST(RewardScaler, DividesByTheStdOfTheDiscountedReturnsOfEachSegment) {
+  RolloutBatch batch;
+  batch.observation_size = 1;
+  batch.action_size = 1;
+  const float obs = 0.0f, action = 0.0f;
+  for (const float d : {1.0f, 2.0f, 1.0f}) {
+    batch.add_step({&obs, 1}, {&action, 1}, 0.0f, 2.0f);
+    batch.durations.back() = d;
   }
+  batch.end_segment(SegmentEnd::terminal, {&obs, 1});
+  batch.add_step({&obs, 1}, {&action, 1}, 0.0f, 1.0f);
+  batch.end_segment(SegmentEnd::truncated, {&obs, 1});
+
+  RewardScaler scaler(0.5);
+  RolloutBatch first = batch;
+  scaler.scale(first);
+  const std::vector<double> returns = {2.0, 3.0, 2.75, 1.0};
   double mean = 0, var = 0;
-  for (double r : returns) mean += r / 6;
-  for (double r : returns) var += (r - mean) * (r - mean) / 6;
-  EXPECT_NEAR(last, 2.0 / std::sqrt(var + 1e-8), 1e-4);
-  // An episode end resets that environment's return only.
-  scaler.scale(1, 1.0f, true);
-  EXPECT_DOUBLE_EQ(scaler.moments().count(), 7.0);
+  for (double r : returns) mean += r / 4;
+  for (double r : returns) var += (r - mean) * (r - mean) / 4;
+  EXPECT_DOUBLE_EQ(scaler.moments().count(), 4.0);
+  EXPECT_NEAR(scaler.moments().mean()(0), mean, 1e-12);
+  const double std = std::sqrt(var + 1e-8);
+  EXPECT_NEAR(first.rewards[0], 2.0 / std, 1e-5);
+  EXPECT_NEAR(first.rewards[3], 1.0 / std, 1e-5);
+
+  RolloutBatch second = batch;
+  scaler.scale(second);
+  EXPECT_DOUBLE_EQ(scaler.moments().count(), 8.0);
+  EXPECT_THROW(scaler.restore(RunningMoments(2)), std::invalid_argument);
 }
 
 }  // namespace
