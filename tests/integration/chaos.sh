@@ -41,7 +41,9 @@ start_policy policy; policy_pid=$last_pid
   --catalog "$catalog" --scenario a0001-p20 --domain "$domain" --out "$work/chaos.csv" \
   --method-label nominal --realtime 4 >"$work/sim.log" 2>&1 &   # 325 simulated s in about 80 s
 sim_pid=$!
-wait_for "$work/policy.log" "SPaT of intersection .* received" 20 || fail "the policy never received SPaT"
+# Its first usable SPaT: "received", or "is back" where tick 0 came before SPaT was discovered.
+wait_for "$work/policy.log" "SPaT of intersection .* \\(received\\|is back\\)" 20 ||
+  fail "the policy never received SPaT"
 wait_for "$work/sim.log" "the policy service is up" 30 || fail "the simulator never saw the policy alive"
 sleep 3   # well into the episode
 

@@ -64,6 +64,10 @@ print(next(r['trajectory_digest'] for r in csv.DictReader(open(sys.argv[1])) if 
 start_spat spat2b
 start_policy policy2b
 policy_pid=$last_pid
+# The simulator waits for both services, not for the policy to have found SPaT: without this,
+# on a loaded host the policy can meet tick 0 before SPaT (it then drives without it, says so,
+# and never logs a first "received").
+wait_for "$work/policy2b.log" "the SPaT service is up" 30 || fail "the policy never found the SPaT service"
 "$sim" --config "$src/configs/services/simulator.yaml" --evaluation "$short" --catalog "$catalog" \
   --scenario a0001-p20 --domain "$domain" --out "$work/paused.csv" --method-label nominal \
   --deadline-ms 60000 --realtime 20 >"$work/sim2b.log" 2>&1 &
