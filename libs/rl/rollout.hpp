@@ -33,7 +33,7 @@ enum class RewardCredit { ego, lane };
 // How far an AV's rewards reach. stop_line: until it passes its last signal, where its task ends.
 // trip: on to the network's exit, booked to its last decision, so that the acceleration back to
 // the speed limit after a slow crossing, which the evaluation's CO2 per vehicle counts, is
-// charged to the approach that caused it.
+// charged to the driving that caused it.
 enum class RewardSpan { stop_line, trip };
 
 struct RewardWeights {
