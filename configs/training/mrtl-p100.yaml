@@ -18,7 +18,6 @@ reward:                            # r = speed · v + co2_g · e, e in g/s (the 
   co2_g: -7.57
   scale: 0.01                      # the learner sees r × scale
   credit: lane                     # each AV gets its lane's mean r (README: Training), ego: its own
-  span: trip                       # its rewards run on past its line to the exit (docs/findings.md)
 ppo_file: ppo-paper.yaml
 workers:
   local: 2                         # rollout worker processes started by the trainer
