@@ -195,18 +195,19 @@ learn::RolloutBatch RolloutCollector::finish() {
   const double now = sumo::api().simulation.getTime();
   std::vector<std::string> ids;
   for (const auto& [id, o] : open_) ids.push_back(id);
+  const Eigen::VectorXf none = Eigen::VectorXf::Zero(kObservationSize);
   for (const auto& id : ids) {
     if (crossed_.contains(id)) {
       // Past its line there is no decision state to bootstrap from: the rest of the trip that
       // the episode cuts off is left out.
-      close(id, learn::SegmentEnd::terminal, Eigen::VectorXf::Zero(kObservationSize));
+      close(id, learn::SegmentEnd::terminal, none);
       continue;
     }
     try {
       const control::Perception p = sumo::perceive_with_spat(id, spat, now);
       close(id, learn::SegmentEnd::truncated, observe(p, actor_.nominal_params()).raw);
     } catch (const libsumo::TraCIException&) {
-      close(id, learn::SegmentEnd::terminal, Eigen::VectorXf::Zero(kObservationSize));
+      close(id, learn::SegmentEnd::terminal, none);
     }
   }
   crossed_.clear();
