@@ -7,6 +7,10 @@ episode:
   # lacks (libs/sumo/permissive_stop_bound.hpp); false: SUMO's IDM as it is, whose drivers can
   # creep past a closed line.
   permissive_stop_bound: true
+  # planned: the signal programs of the scenario. approach_green: the signal-free reference, the
+  # studied approach's links held green and every other link red throughout
+  # (libs/sumo/approach_green.hpp); what a method emits above it is what the signal costs.
+  signals: planned
 emissions:
   fleet: ../emissions/fleet.yaml   # vehicle types → NeuralMOVES classes; relative to this file
 nominal:             # the GLOSA-style nominal controller (Algorithm 1 of the paper)

@@ -15,6 +15,8 @@ EvalConfig load_eval_config(const std::filesystem::path& file,
   c.timing.warmup_s = episode.number_or("warmup_s", {0.0, 3600.0}, c.timing.warmup_s);
   c.timing.horizon_s = episode.number_or("horizon_s", {1.0, 86400.0}, c.timing.horizon_s);
   c.permissive_stop_bound = episode.boolean_or("permissive_stop_bound", c.permissive_stop_bound);
+  c.approach_green =
+      episode.choice_or("signals", {"planned", "approach_green"}, "planned") == "approach_green";
   episode.reject_unknown_keys();
   const config::Section emissions = root.section("emissions");
   const std::filesystem::path fleet = emissions.text("fleet");
@@ -40,6 +42,13 @@ EvalConfig load_eval_config(const std::filesystem::path& file,
   safety.reject_unknown_keys();
   root.reject_unknown_keys();
   return c;
+}
+
+void apply_episode_settings(const EvalConfig& config, sumo::EpisodeSpec& spec) {
+  spec.timing = config.timing;
+  spec.permissive_stop_bound = config.permissive_stop_bound;
+  spec.approach_green = config.approach_green;
+  spec.emergency_decel_m_s2 = config.emergency_decel_m_s2;
 }
 
 }  // namespace eco::eval

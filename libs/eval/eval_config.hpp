@@ -16,6 +16,8 @@ struct EvalConfig {
   sumo::EpisodeTiming timing;
   // `episode:`; the drivers' model of sumo::EpisodeSpec, whose default it keeps.
   bool permissive_stop_bound = sumo::EpisodeSpec{}.permissive_stop_bound;
+  // `episode.signals`: `planned` (the default) or `approach_green`, the signal-free reference.
+  bool approach_green = false;
   std::filesystem::path fleet_config;  // absolute
   control::NominalParams nominal;
   control::ControlNoiseParams control_noise;  // `control_noise:`; absent: none
@@ -28,5 +30,9 @@ struct EvalConfig {
 // file's own values.
 EvalConfig load_eval_config(const std::filesystem::path& file,
                             const std::vector<std::string>& overrides = {});
+
+// The config's episode settings (timing, the drivers' model, the signals, what counts as
+// emergency braking) into `spec`, the same for every way an episode is run.
+void apply_episode_settings(const EvalConfig& config, sumo::EpisodeSpec& spec);
 
 }  // namespace eco::eval

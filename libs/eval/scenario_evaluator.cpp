@@ -87,9 +87,7 @@ EvalRow ScenarioEvaluator::evaluate(const scenario::ScenarioEntry& entry, int se
   spec.route_file = route_file_for(entry, seed);
   spec.approach_edge = entry.approach_edge;
   spec.seed = seed;
-  spec.timing = t;
-  spec.permissive_stop_bound = config_.permissive_stop_bound;
-  spec.emergency_decel_m_s2 = config_.emergency_decel_m_s2;
+  apply_episode_settings(config_, spec);
   spec.av_type = scenario::kAvType;
   if (!sumo_output_root_.empty()) {
     spec.sumo_output_dir = sumo_output_root_ / (entry.scenario_id + "-s" + std::to_string(seed));

@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "scenario/generator.hpp"
+#include "sumo/approach_green.hpp"
 #include "sumo/permissive_stop_bound.hpp"
 #include "sumo/safety_monitor.hpp"
 #include "sumo/sumo_api.hpp"
@@ -71,7 +73,11 @@ EpisodeResult EpisodeRunner::run(const EpisodeSpec& spec, AvController* controll
   const auto& simulation = api().simulation;
   const auto& vehicle = api().vehicle;
   const auto start = std::chrono::steady_clock::now();
+  if (spec.approach_green && spec.approach_edge.empty()) {
+    throw std::invalid_argument("signals: approach_green needs the studied approach's edge");
+  }
   simulation_.load(episode_options(spec));
+  if (spec.approach_green) hold_approach_green(spec.approach_edge);
 
   const EpisodeTiming& timing = spec.timing;
   const double end = timing.warmup_s + timing.horizon_s;

@@ -36,6 +36,9 @@ struct EpisodeSpec {
   // Whether the drivers SUMO drives get the bound on a stop at a permissive line that its IDM
   // lacks (permissive_stop_bound.hpp); false: SUMO's IDM as it is.
   bool permissive_stop_bound = true;
+  // The signal-free reference (approach_green.hpp): the approach's links held green, every other
+  // link red. Needs approach_edge.
+  bool approach_green = false;
   // Non-empty: SUMO also writes its own collision, FCD and link outputs of the episode into this
   // existing folder, at 6 decimals, for tracing what happened (they do not change the run).
   std::filesystem::path sumo_output_dir;

@@ -4,8 +4,7 @@ namespace eco::training {
 
 RolloutRunner::RolloutRunner(const eval::EvalConfig& evaluation, rl::RewardWeights reward,
                              double gamma, std::string av_type)
-    : timing_(evaluation.timing),
-      permissive_stop_bound_(evaluation.permissive_stop_bound),
+    : evaluation_(evaluation),
       reward_(reward),
       gamma_(gamma),
       av_type_(std::move(av_type)),
@@ -18,12 +17,11 @@ RolloutOutcome RolloutRunner::run(const TaskSpec& task, const rl::Actor& actor,
   spec.route_file = task.route_file;
   spec.approach_edge = task.approach_edge;
   spec.seed = task.sumo_seed;
-  spec.timing = timing_;
-  spec.permissive_stop_bound = permissive_stop_bound_;
+  eval::apply_episode_settings(evaluation_, spec);
   spec.av_type = av_type_;
   spec.on_step = std::move(on_step);
-  rl::RolloutCollector collector(actor, reward_, gamma_, av_type_, timing_.step_s, emissions_,
-                                 task.sampler_seed);
+  rl::RolloutCollector collector(actor, reward_, gamma_, av_type_, evaluation_.timing.step_s,
+                                 emissions_, task.sampler_seed);
   sumo::EpisodeRunner runner(simulation_, emissions_);
   RolloutOutcome out;
   out.episode = runner.run(spec, &collector);

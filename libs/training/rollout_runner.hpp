@@ -34,8 +34,7 @@ class RolloutRunner {
                      std::function<bool()> on_step = {});
 
  private:
-  sumo::EpisodeTiming timing_;
-  bool permissive_stop_bound_;
+  eval::EvalConfig evaluation_;
   rl::RewardWeights reward_;
   double gamma_;
   std::string av_type_;

@@ -104,9 +104,7 @@ int run(const Request& r) {
   spec.route_file = entry.route_file;
   spec.approach_edge = entry.approach_edge;
   spec.seed = r.seed;
-  spec.timing = timing;
-  spec.permissive_stop_bound = config.evaluation.permissive_stop_bound;
-  spec.emergency_decel_m_s2 = config.evaluation.emergency_decel_m_s2;
+  eco::eval::apply_episode_settings(config.evaluation, spec);
   spec.av_type = config.av_type;
   const auto announce = [&](eco_msgs::sim::EpisodeEventKind kind, const std::string& detail = "",
                             const std::optional<eco::simulator::DdsLockstep::ClockTick>& last =

@@ -231,6 +231,70 @@ emissions::FleetEmissions fleet_emissions() {
   return emissions::FleetEmissions(fleet, std::move(model));
 }
 
+// The signal-free reference: on generated approaches of every left-turn treatment, the links from
+// the approach are green and every other link red at every step, so next to nobody on the
+// approach stops, while under the planned signals most of its vehicles stop at the red.
+TEST(Episode, TheSignalFreeReferenceHoldsTheApproachGreenAndEveryOtherLinkRed) {
+  scenario::SuiteConfig suite = scenario::load_suite(kSource / "configs/scenarios/paper.yaml");
+  const auto dir = temp_dir("approach_green");
+  scenario::GenerateOptions options;
+  options.out_dir = dir;
+  options.limit = 12;
+  options.progress = false;
+  const auto report = scenario::generate_suite(suite, options);
+  auto emissions = fleet_emissions();
+  std::set<std::string> treatments;
+  for (const auto& e : report.scenarios) {
+    if (e.penetration != 1.0 ||
+        !treatments.insert(std::string(scenario::to_string(e.context.left_turn))).second) {
+      continue;
+    }
+    sumo::EpisodeSpec spec;
+    spec.net_file = e.net_file;
+    spec.route_file = e.route_file;
+    spec.approach_edge = e.approach_edge;
+    spec.timing = {0.5, 25.0, 300.0};
+    long steps_checked = 0;
+    spec.on_step = [&] {
+      const auto state = libsumo::TrafficLight::getRedYellowGreenState(e.tls_id);
+      const auto links = libsumo::TrafficLight::getControlledLinks(e.tls_id);
+      EXPECT_EQ(state.size(), links.size()) << e.scenario_id;
+      for (std::size_t i = 0; i < links.size() && i < state.size(); ++i) {
+        const bool from_approach = links[i].front().fromLane.starts_with(e.approach_edge + "_");
+        EXPECT_EQ(state[i], from_approach ? 'G' : 'r') << e.scenario_id << " link " << i;
+      }
+      ++steps_checked;
+      return true;
+    };
+    sumo::EpisodeRunner runner(simulation(), emissions);
+    spec.approach_green = true;
+    const auto free = runner.run(spec).metrics;
+    EXPECT_EQ(steps_checked, 650) << e.scenario_id;
+    spec.on_step = {};
+    spec.approach_green = false;
+    const auto planned = runner.run(spec).metrics;
+    ASSERT_GT(free.vehicles_counted, 0) << e.scenario_id;
+    // A vehicle waiting for a gap to change lanes can still stop, now and then.
+    EXPECT_LT(free.stops_per_veh, 0.1) << e.scenario_id;
+    EXPECT_GT(planned.stops_per_veh, 0.5) << e.scenario_id;
+    EXPECT_LT(free.co2_g_per_veh, planned.co2_g_per_veh) << e.scenario_id;
+  }
+  EXPECT_EQ(treatments.size(), 3u);
+  fs::remove_all(dir);
+}
+
+TEST(Episode, TheSignalFreeReferenceNeedsTheApproach) {
+  auto road = red_light_road("approach_green_no_edge", "");
+  road.spec.approach_green = true;
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  road.spec.approach_edge = "";
+  EXPECT_THROW(runner.run(road.spec), std::invalid_argument);
+  road.spec.approach_edge = "out";  // no signal controls a link from it
+  EXPECT_THROW(runner.run(road.spec), std::runtime_error);
+  fs::remove_all(road.dir);
+}
+
 TEST(Safety, ADriverThatStopsAtTheRedLightViolatesNothing) {
   auto road = red_light_road("safe", "");
   auto emissions = fleet_emissions();

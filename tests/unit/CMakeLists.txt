@@ -31,6 +31,7 @@ eco_unit_test(training_test SOURCES training_test.cpp LIBS eco_training)
 eco_unit_test(dashboard_test SOURCES dashboard_test.cpp LIBS eco_dashboard)
 eco_unit_test(report_test SOURCES report_test.cpp LIBS eco_report)
 eco_unit_test(robustness_test SOURCES robustness_test.cpp LIBS eco_control)
+eco_unit_test(eval_config_test SOURCES eval_config_test.cpp LIBS eco_eval)
 eco_unit_test(spat_history_test SOURCES spat_history_test.cpp LIBS eco_spat)
 # Two keystores of deploy/keystore.sh (ours and a stranger's), made at build time: ctest runs
 # every case in its own process, and each would otherwise make its own.
