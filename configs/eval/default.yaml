@@ -18,6 +18,8 @@ nominal:             # the GLOSA-style nominal controller (Algorithm 1 of the pa
   max_decel_m_s2: 4.5
   min_speed_m_s: 0.5 # below this a vehicle is queued: IDM instead of glide/keep
   min_arrival_speed_m_s: 6.0  # a glide that would reach the stop line slower stops by IDM instead
+  target_green: next # next: the signal's next green (one out of reach: IDM); reachable: the first
+                     # green reachable at the current speed, from the signal's cycle
   idm:               # its IDM fallback: the human drivers' parameters
     accel_m_s2: 2.6
     decel_m_s2: 4.5

@@ -4,6 +4,11 @@
 #include <cmath>
 
 namespace eco::control {
+namespace {
+// How many cycles ahead a reachable green is looked for: a vehicle slower than that is as good
+// as queued.
+constexpr int kMaxCyclesAhead = 3;
+}  // namespace
 
 double limit_acceleration(double a, double v, const NominalParams& params) {
   if (!std::isfinite(a)) return -params.max_decel_m_s2;
@@ -40,8 +45,15 @@ NominalAction nominal_action(const Perception& p, const NominalParams& params) {
 
   const double d = std::max(p.distance_to_stop_line_m, 0.0);
   const double time_to_intersection = d / v;
-  const double time_to_green = p.signal->time_to_green_s;
-  const double green_end = time_to_green + p.signal->green_duration_s;
+  double time_to_green = p.signal->time_to_green_s;
+  double green_end = time_to_green + p.signal->green_duration_s;
+  if (params.reachable_green && p.cycle && p.cycle->cycle_s > p.cycle->green_s) {
+    // A green out of reach: the next one starts a cycle's non-green after it ends.
+    for (int later = 0; later < kMaxCyclesAhead && time_to_intersection > green_end; ++later) {
+      time_to_green = green_end + (p.cycle->cycle_s - p.cycle->green_s);
+      green_end = time_to_green + p.cycle->green_s;
+    }
+  }
   if (time_to_intersection > green_end) return drive_idm();  // this green is out of reach
   // Arrives in green as it drives (lines 5-6).
   if (time_to_intersection >= time_to_green) return act(NominalMode::keep_speed, idm_follow);

@@ -32,6 +32,11 @@ struct NominalParams {
   double min_speed_m_s = 0.5;
   // A glide arriving slower than this is not worth it (see above): stop by IDM instead.
   double min_arrival_speed_m_s = 6.0;
+  // Which green T_G and T_E describe. false: the signal's next green (the current one while it
+  // lasts), so a vehicle that cannot make it drives by IDM and stops at the red. true: the first
+  // green it can still reach at its current speed, found from the signal's cycle (a later one when
+  // T_I > T_E), so such a vehicle glides toward the green after the red instead.
+  bool reachable_green = false;
   // The safety layer every AV command passes through (`safety.safe_following` of the config).
   SafeFollowing safe_following;
 };

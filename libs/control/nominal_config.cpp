@@ -10,6 +10,8 @@ NominalParams read_nominal_params(const config::Section& nominal, double step_s)
   n.min_speed_m_s = nominal.number_or("min_speed_m_s", {0, 5}, n.min_speed_m_s);
   n.min_arrival_speed_m_s =
       nominal.number_or("min_arrival_speed_m_s", {0, 30}, n.min_arrival_speed_m_s);
+  n.reachable_green =
+      nominal.choice_or("target_green", {"next", "reachable"}, "next") == "reachable";
   const config::Section idm = nominal.section_or_empty("idm");
   n.idm.max_accel_m_s2 = idm.number_or("accel_m_s2", {0.1, 10}, n.idm.max_accel_m_s2);
   n.idm.comfort_decel_m_s2 = idm.number_or("decel_m_s2", {0.1, 15}, n.idm.comfort_decel_m_s2);

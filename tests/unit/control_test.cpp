@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
+#include "config/yaml_section.hpp"
 #include "control/idm.hpp"
 #include "control/nominal.hpp"
+#include "control/nominal_config.hpp"
 #include "control/policy.hpp"
 #include "control/safe_following.hpp"
 #include "spat/signal_plan.hpp"
@@ -225,6 +228,36 @@ TEST(Nominal, DrivesIdmWhenTheGreenIsOutOfReach) {
   control::NominalPolicy policy;
   EXPECT_FALSE(policy.acceleration(blind).has_value());
   EXPECT_TRUE(policy.acceleration(approaching(10, 160, red_for(20))).has_value());
+}
+
+TEST(Nominal, TargetsTheFirstReachableGreenWhenAsked) {
+  // 200 m at 10 m/s: T_I = 20 s, but the green ends in 5 s. The cycle: 60 s, 27 s of green, so
+  // the next green starts in 5 + 33 = 38 s. A glide of 2 (200 − 10·38) / 38² m/s² reaches the
+  // line exactly then, at 2·200 / 38 − 10 ≈ 0.53 m/s: too slow to be worth it; from 300 m it
+  // arrives at 2·300 / 38 − 10 ≈ 5.79 m/s, above a floor of 5 m/s.
+  control::NominalParams params;
+  params.min_arrival_speed_m_s = 5.0;
+  control::Perception p = approaching(10, 300, {spat::LinkColour::green, 0, 5, 5});
+  p.cycle = spat::CycleContext{60.0, 27.0, 30.0, 2};
+  EXPECT_EQ(control::nominal_action(p, params).mode, control::NominalMode::idm);
+  params.reachable_green = true;
+  const auto a = control::nominal_action(p, params);
+  EXPECT_EQ(a.mode, control::NominalMode::glide);
+  EXPECT_DOUBLE_EQ(a.accel_m_s2, 2.0 * (300 - 10 * 38.0) / (38.0 * 38.0));
+  p.distance_to_stop_line_m = 200;
+  EXPECT_EQ(control::nominal_action(p, params).mode, control::NominalMode::idm);
+  // Without the cycle there is no later green to look for.
+  p.distance_to_stop_line_m = 300;
+  p.cycle.reset();
+  EXPECT_EQ(control::nominal_action(p, params).mode, control::NominalMode::idm);
+  // Read from the config's `target_green`.
+  const auto read = [](const std::string& value) {
+    return control::read_nominal_params(
+        config::load_text("target_green: " + value + "\n", "nominal.yaml"), 0.5);
+  };
+  EXPECT_TRUE(read("reachable").reachable_green);
+  EXPECT_FALSE(read("next").reachable_green);
+  EXPECT_THROW(read("later"), std::exception);
 }
 
 TEST(Nominal, NeverClosesInFasterThanIdm) {
