@@ -1,5 +1,9 @@
 #include "control/nominal_config.hpp"
 
+#include <charconv>
+#include <map>
+#include <sstream>
+
 namespace eco::control {
 
 NominalParams read_nominal_params(const config::Section& nominal, double step_s) {
@@ -22,6 +26,67 @@ NominalParams read_nominal_params(const config::Section& nominal, double step_s)
   idm.reject_unknown_keys();
   nominal.reject_unknown_keys();
   return n;
+}
+
+}  // namespace eco::control
+
+namespace eco::control {
+namespace {
+
+void line(std::string& out, const char* key, double value) {
+  char text[40];
+  // The shortest text that reads back as exactly this double: 0.6, not 0.59999999999999998.
+  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+  out += std::string(key) + "=" + std::string(text, end) + "\n";
+}
+
+std::map<std::string, std::string> parse(const std::string& description) {
+  std::map<std::string, std::string> values;
+  std::istringstream in(description);
+  for (std::string l; std::getline(in, l);) {
+    const auto eq = l.find('=');
+    if (eq != std::string::npos) values[l.substr(0, eq)] = l.substr(eq + 1);
+  }
+  return values;
+}
+
+}  // namespace
+
+std::string describe_nominal(const NominalParams& n) {
+  std::string out;
+  line(out, "step_s", n.step_s);
+  line(out, "max_accel_m_s2", n.max_accel_m_s2);
+  line(out, "max_decel_m_s2", n.max_decel_m_s2);
+  line(out, "min_speed_m_s", n.min_speed_m_s);
+  line(out, "min_arrival_speed_m_s", n.min_arrival_speed_m_s);
+  out += std::string("target_green=") + (n.reachable_green ? "reachable" : "next") + "\n";
+  line(out, "idm.accel_m_s2", n.idm.max_accel_m_s2);
+  line(out, "idm.decel_m_s2", n.idm.comfort_decel_m_s2);
+  line(out, "idm.tau_s", n.idm.time_headway_s);
+  line(out, "idm.min_gap_m", n.idm.min_gap_m);
+  line(out, "idm.delta", n.idm.delta);
+  line(out, "idm.substeps", n.idm.substeps);
+  line(out, "safe_following.reaction_s", n.safe_following.reaction_s);
+  line(out, "safe_following.decel_m_s2", n.safe_following.decel_m_s2);
+  line(out, "safe_following.max_decel_m_s2", n.safe_following.max_decel_m_s2);
+  line(out, "safe_following.min_gap_m", n.safe_following.min_gap_m);
+  return out;
+}
+
+std::string nominal_differences(const std::string& trained, const std::string& here) {
+  const auto a = parse(trained);
+  const auto b = parse(here);
+  std::map<std::string, std::pair<std::string, std::string>> keys;
+  for (const auto& [k, v] : a) keys[k].first = v;
+  for (const auto& [k, v] : b) keys[k].second = v;
+  std::string out;
+  for (const auto& [k, v] : keys) {
+    if (v.first == v.second) continue;
+    if (!out.empty()) out += "; ";
+    out += k + ": " + (v.first.empty() ? "(none)" : v.first) + ", here " +
+           (v.second.empty() ? "(none)" : v.second);
+  }
+  return out;
 }
 
 }  // namespace eco::control

@@ -119,17 +119,19 @@ std::string encode_policy(const PolicyBundle& p) {
   put(payload, m.mean().data(), static_cast<std::size_t>(m.size()));
   put(payload, var.data(), static_cast<std::size_t>(var.size()));
 
-  const json header = {{"format_version", kPolicyFormatVersion},
-                       {"kind", p.kind},
-                       {"policy_version", p.policy_version},
-                       {"actor", architecture(p.actor.mean_net())},
-                       {"critic", p.critic ? architecture(*p.critic) : json(nullptr)},
-                       {"normalizer",
-                        {{"size", m.size()},
-                         {"clip", p.normalizer.settings().clip},
-                         {"epsilon", p.normalizer.settings().epsilon}}},
-                       {"payload_bytes", payload.size()},
-                       {"training_config", p.training_config}};
+  json header = {{"format_version", kPolicyFormatVersion},
+                 {"kind", p.kind},
+                 {"policy_version", p.policy_version},
+                 {"actor", architecture(p.actor.mean_net())},
+                 {"critic", p.critic ? architecture(*p.critic) : json(nullptr)},
+                 {"normalizer",
+                  {{"size", m.size()},
+                   {"clip", p.normalizer.settings().clip},
+                   {"epsilon", p.normalizer.settings().epsilon}}},
+                 {"payload_bytes", payload.size()},
+                 {"training_config", p.training_config}};
+  // Only when recorded, so that a file written before re-encodes to the same bytes.
+  if (!p.nominal.empty()) header["nominal"] = p.nominal;
   std::string out(kMagic);
   out += header.dump();
   out += '\n';
@@ -231,7 +233,8 @@ PolicyBundle decode_policy(std::string_view bytes, const std::string& name) {
                         GaussianPolicy(std::move(mean_net), std::move(log_std)),
                         std::move(critic),
                         ObservationNormalizer(RunningMoments(count(0), mean, var), settings),
-                        h.at("training_config").get<std::string>()};
+                        h.at("training_config").get<std::string>(),
+                        h.contains("nominal") ? h.at("nominal").get<std::string>() : ""};
   } catch (const json::exception& e) {
     d.fail(std::string("malformed header: ") + e.what());
   } catch (const std::invalid_argument& e) {

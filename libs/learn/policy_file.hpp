@@ -16,6 +16,9 @@
 //   normalizer      {size, clip, epsilon}
 //   payload_bytes   the payload's length
 //   training_config the PPO configuration as YAML text
+//   nominal         optional: the nominal controller the policy was trained on, as
+//                   control::describe_nominal writes it (absent in files written before it was
+//                   recorded)
 // The payload, little-endian: actor parameters (float32, Mlp layout), log_std (float32 per
 // action), critic parameters (float32, if any), then the observation normaliser's count
 // (float64), mean (float64 x size) and variance (float64 x size).
@@ -48,6 +51,9 @@ struct PolicyBundle {
   std::optional<Mlp> critic;
   ObservationNormalizer normalizer;  // size = the actor's observation size
   std::string training_config;
+  // The nominal controller's parameters at training (control::describe_nominal); empty: not
+  // recorded. Kept as text here: this library knows nothing of the controller.
+  std::string nominal;
 };
 
 std::string encode_policy(const PolicyBundle& policy);

@@ -88,7 +88,7 @@ Eigen::RowVectorXf PpoTrainer::values(const Eigen::Ref<const Eigen::MatrixXf>& o
 }
 
 PolicyBundle PpoTrainer::snapshot(std::string kind, const ObservationNormalizer& normalizer) const {
-  return {std::move(kind), iteration_, actor_, critic_, normalizer, to_yaml(config_)};
+  return {std::move(kind), iteration_, actor_, critic_, normalizer, to_yaml(config_), ""};
 }
 
 void PpoTrainer::set_learning_rates(double actor, double critic) {

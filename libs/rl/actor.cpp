@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "control/nominal_config.hpp"
 #include "rl/observation.hpp"
 
 namespace eco::rl {
@@ -52,6 +53,16 @@ Actor::Actor(PolicyKind kind, learn::GaussianPolicy policy, learn::ObservationNo
 }
 
 Actor Actor::from_bundle(const learn::PolicyBundle& bundle, control::NominalParams params) {
+  // What the policy learned is tied to the nominal controller it was trained on: MRTL adds to
+  // its acceleration, and both kinds observe it.
+  if (!bundle.nominal.empty()) {
+    const std::string differs =
+        control::nominal_differences(bundle.nominal, control::describe_nominal(params));
+    if (!differs.empty()) {
+      throw std::invalid_argument("the policy was trained on another nominal controller (" +
+                                  differs + ")");
+    }
+  }
   return Actor(parse_policy_kind(bundle.kind), bundle.actor, bundle.normalizer, params);
 }
 

@@ -58,6 +58,8 @@ class Actor {
  public:
   Actor(PolicyKind kind, learn::GaussianPolicy policy, learn::ObservationNormalizer normalizer,
         control::NominalParams params);
+  // Throws std::invalid_argument when the bundle records another nominal controller than
+  // `params` (learn::PolicyBundle::nominal).
   static Actor from_bundle(const learn::PolicyBundle& bundle, control::NominalParams params);
 
   PolicyKind kind() const { return kind_; }

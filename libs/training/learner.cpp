@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "common/files.hpp"
+#include "control/nominal_config.hpp"
 #include "rl/observation.hpp"
 
 namespace eco::training {
@@ -69,6 +70,7 @@ learn::PolicyBundle Learner::policy(bool with_critic) const {
   if (!with_critic) b.critic.reset();
   // The run's own file, then the PPO section as used (it may come from a ppo_file).
   b.training_config = config_.text + "\n" + learn::to_yaml(config_.ppo);
+  b.nominal = control::describe_nominal(config_.evaluation.nominal);
   return b;
 }
 
@@ -134,6 +136,13 @@ void Learner::load_checkpoint(const std::filesystem::path& dir) {
                              std::string(rl::to_string(config_.kind)));
   }
   if (!saved.critic) throw std::runtime_error(dir.string() + ": checkpoint without a critic");
+  if (const std::string differs = control::nominal_differences(
+          saved.nominal, control::describe_nominal(config_.evaluation.nominal));
+      !saved.nominal.empty() && !differs.empty()) {
+    throw std::runtime_error(dir.string() +
+                             ": the checkpoint was trained on another nominal controller (" +
+                             differs + ")");
+  }
   ppo_.restore(saved.actor, *saved.critic, read_text_file(dir / kOptimizerFile),
                saved.policy_version);
   const std::filesystem::path normalizer_file = dir / kNormalizerFile;

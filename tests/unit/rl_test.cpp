@@ -4,7 +4,11 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 
+#include "control/nominal_config.hpp"
+#include "learn/policy_file.hpp"
 #include "learn/ppo_trainer.hpp"
 #include "rl/actor.hpp"
 #include "rl/observation.hpp"
@@ -141,6 +145,37 @@ TEST(Actor, UntrainedMrtlDrivesExactlyAsTheNominalAndMtlDoesNot) {
   const auto a = mtl.decide(approaching(8.0, 80.0));
   ASSERT_TRUE(a.has_value());
   EXPECT_EQ(a->nominal_m_s2, 0.0);
+}
+
+TEST(Actor, RefusesAPolicyTrainedOnAnotherNominalController) {
+  learn::PpoConfig ppo;
+  ppo.actor_hidden = {8};
+  learn::PolicyBundle bundle{"mrtl",
+                             3,
+                             learn::make_actor(ppo, rl::kObservationSize, 1),
+                             std::nullopt,
+                             learn::ObservationNormalizer(rl::kObservationSize),
+                             "",
+                             ""};
+  control::NominalParams trained;
+  // Not recorded (files written before it was): accepted as it is.
+  EXPECT_NO_THROW(rl::Actor::from_bundle(bundle, trained));
+  bundle.nominal = control::describe_nominal(trained);
+  EXPECT_NO_THROW(rl::Actor::from_bundle(bundle, trained));
+  control::NominalParams here = trained;
+  here.idm.time_headway_s = 0.6;
+  here.reachable_green = true;
+  try {
+    rl::Actor::from_bundle(bundle, here);
+    FAIL() << "a policy ran on another nominal controller";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("idm.tau_s: 1, here 0.6"), std::string::npos) << what;
+    EXPECT_NE(what.find("target_green: next, here reachable"), std::string::npos) << what;
+  }
+  EXPECT_EQ(control::nominal_differences(bundle.nominal, control::describe_nominal(trained)), "");
+  EXPECT_EQ(control::nominal_differences("idm.tau_s=1\n", "idm.tau_s=1\nstep_s=0.5\n"),
+            "step_s: (none), here 0.5");
 }
 
 TEST(Actor, RefusesANetworkOfTheWrongShape) {

@@ -1,9 +1,16 @@
-// The trainer's bookkeeping without processes: which episodes an iteration draws, and how
-// transitions travel in chunks and are refused when they do not fit.
+// The trainer's bookkeeping without processes: which episodes an iteration draws, how
+// transitions travel in chunks and are refused when they do not fit, and what a checkpoint
+// resumes.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
 #include "rl/observation.hpp"
+#include "training/learner.hpp"
 #include "training/task_plan.hpp"
+#include "training/training_config.hpp"
 #include "training/wire.hpp"
 
 namespace eco {
@@ -24,6 +31,26 @@ std::vector<scenario::ScenarioEntry> catalog() {
     }
   }
   return out;
+}
+
+TEST(Checkpoint, ResumesOnlyOnTheNominalControllerItWasTrainedOn) {
+  const auto config = training::load_training_config(std::filesystem::path(ECO_SOURCE_DIR) /
+                                                     "configs/training/mrtl-p20.yaml");
+  const auto dir = std::filesystem::temp_directory_path() / "eco_training_test_checkpoint";
+  std::filesystem::remove_all(dir);
+  training::Learner(config).save_checkpoint(dir);
+  EXPECT_NO_THROW(training::Learner(config).load_checkpoint(dir));
+  auto changed = config;
+  changed.evaluation.nominal.idm.time_headway_s = 0.6;
+  try {
+    training::Learner(changed).load_checkpoint(dir);
+    FAIL() << "resumed on another nominal controller";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("another nominal controller (idm.tau_s: 1, here 0.6)"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(TaskPlan, DrawsOnlyTrainingScenariosOfItsPenetrationDeterministically) {

@@ -25,7 +25,7 @@ PolicyBundle example_policy() {
   Eigen::MatrixXf data(4, 50);
   for (float& v : data.reshaped()) v = static_cast<float>(2.0 * normal.next() + 1.0);
   norm.update(data);
-  return {"mrtl", 42, actor, critic, norm, "ppo:\n  gamma: 0.99\n"};
+  return {"mrtl", 42, actor, critic, norm, "ppo:\n  gamma: 0.99\n", "idm.tau_s=1\n"};
 }
 
 // The pieces of an encoded file, to damage one and seal it again with a correct checksum, as a
@@ -78,6 +78,7 @@ TEST(PolicyFile, RoundTripGivesIdenticalOutputs) {
   EXPECT_EQ(loaded.kind, "mrtl");
   EXPECT_EQ(loaded.policy_version, 42);
   EXPECT_EQ(loaded.training_config, original.training_config);
+  EXPECT_EQ(loaded.nominal, "idm.tau_s=1\n");
   EXPECT_EQ(loaded.actor.mean_net().layer_sizes(), original.actor.mean_net().layer_sizes());
   EXPECT_EQ(loaded.actor.parameters(), original.actor.parameters());
   ASSERT_TRUE(loaded.critic.has_value());
@@ -100,6 +101,21 @@ TEST(PolicyFile, RoundTripGivesIdenticalOutputs) {
   loaded.critic->forward(zb, b);
   EXPECT_EQ(a.output(), b.output());
   EXPECT_EQ(encode_policy(loaded), encode_policy(original));
+}
+
+TEST(PolicyFile, TheNominalControllerIsRecordedOnlyWhenKnown) {
+  PolicyBundle unrecorded = example_policy();
+  unrecorded.nominal.clear();
+  const std::string bytes = encode_policy(unrecorded);
+  EXPECT_EQ(bytes.find("\"nominal\""), std::string::npos);  // as files written before it
+  EXPECT_EQ(decode_policy(bytes, "p").nominal, "");
+  // Recorded, it is sealed by the checksum; sealed again, anything but text is refused.
+  const std::string recorded = encode_policy(example_policy());
+  const std::string key = "\"nominal\":\"idm.tau_s=1\\n\"";
+  expect_refused(replaced(recorded, key, "\"nominal\":\"idm.tau_s=0.6\\n\""), "checksum mismatch");
+  Parts parts = split(recorded);
+  parts.header = replaced(parts.header, key, "\"nominal\":17");
+  expect_refused(seal(parts), "malformed header");
 }
 
 TEST(PolicyFile, CriticIsOptional) {
