@@ -20,10 +20,13 @@ nominal:             # the GLOSA-style nominal controller (Algorithm 1 of the pa
   min_arrival_speed_m_s: 6.0  # a glide that would reach the stop line slower stops by IDM instead
   target_green: next # next: the signal's next green (one out of reach: IDM); reachable: the first
                      # green reachable at the current speed, from the signal's cycle
-  idm:               # its IDM fallback: the human drivers' parameters
+  idm:               # the AVs' car following while they keep speed or glide (in IDM mode SUMO's
+                     # driver model, the humans' IDM, drives them): the humans' parameters but a
+                     # 0.6 s time headway, a cooperative-ACC gap, which the safety layer below
+                     # still bounds at a 1 s reaction (docs/findings.md, Where the CO2 goes)
     accel_m_s2: 2.6
     decel_m_s2: 4.5
-    tau_s: 1.0
+    tau_s: 0.6
     min_gap_m: 2.5
     delta: 4
 safety:              # counted per episode for every vehicle (eco-eval's safety columns)

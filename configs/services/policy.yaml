@@ -16,6 +16,6 @@ nominal:                 # same schema as configs/eval/default.yaml's nominal se
   idm:
     accel_m_s2: 2.6
     decel_m_s2: 4.5
-    tau_s: 1.0
+    tau_s: 0.6
     min_gap_m: 2.5
     delta: 4

@@ -24,7 +24,13 @@
 namespace eco::control {
 
 struct NominalParams {
-  IdmParams idm;
+  // The AVs' car following while they keep speed or glide: the humans' IDM with a 0.6 s time
+  // headway, a cooperative-ACC gap; the safety layer still bounds it at a 1 s reaction.
+  IdmParams idm = [] {
+    IdmParams p;
+    p.time_headway_s = 0.6;
+    return p;
+  }();
   double max_accel_m_s2 = 2.6;
   double max_decel_m_s2 = 4.5;
   double step_s = 0.5;

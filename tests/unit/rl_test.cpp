@@ -163,14 +163,14 @@ TEST(Actor, RefusesAPolicyTrainedOnAnotherNominalController) {
   bundle.nominal = control::describe_nominal(trained);
   EXPECT_NO_THROW(rl::Actor::from_bundle(bundle, trained));
   control::NominalParams here = trained;
-  here.idm.time_headway_s = 0.6;
+  here.idm.time_headway_s = 0.8;
   here.reachable_green = true;
   try {
     rl::Actor::from_bundle(bundle, here);
     FAIL() << "a policy ran on another nominal controller";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("idm.tau_s: 1, here 0.6"), std::string::npos) << what;
+    EXPECT_NE(what.find("idm.tau_s: 0.6, here 0.8"), std::string::npos) << what;
     EXPECT_NE(what.find("target_green: next, here reachable"), std::string::npos) << what;
   }
   EXPECT_EQ(control::nominal_differences(bundle.nominal, control::describe_nominal(trained)), "");

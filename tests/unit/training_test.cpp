@@ -41,12 +41,12 @@ TEST(Checkpoint, ResumesOnlyOnTheNominalControllerItWasTrainedOn) {
   training::Learner(config).save_checkpoint(dir);
   EXPECT_NO_THROW(training::Learner(config).load_checkpoint(dir));
   auto changed = config;
-  changed.evaluation.nominal.idm.time_headway_s = 0.6;
+  changed.evaluation.nominal.idm.time_headway_s = 0.8;
   try {
     training::Learner(changed).load_checkpoint(dir);
     FAIL() << "resumed on another nominal controller";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("another nominal controller (idm.tau_s: 1, here 0.6)"),
+    EXPECT_NE(std::string(e.what()).find("another nominal controller (idm.tau_s: 0.6, here 0.8)"),
               std::string::npos)
         << e.what();
   }

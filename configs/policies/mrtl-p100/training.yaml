@@ -9,6 +9,7 @@ penetration: 1.0
 iterations: 400
 episodes_per_iteration: 6
 checkpoint_every: 10
+snapshot_every: 80                 # policies kept for deploy/select_policy.sh (eco.sh train)
 evaluation: ../eval/default.yaml   # episode step, warm-up, emissions and the nominal controller
 episode:
   horizon_s: 300                   # training episodes are shorter than evaluations (1000 s)

@@ -15,6 +15,7 @@ ppo:
   learning_rate: 0.005
   normalize_advantages: true
   value_clip_range: 0
+  target_kl: 0              # off, as in the paper (no KL limit is named)
   actor_hidden: [128, 128, 128]
   critic_hidden: [128, 128, 128]
   zero_init_last_actor_layer: true

@@ -3,7 +3,7 @@
 #   eco-trainer --config configs/training/mrtl-p20.yaml --catalog out/scenarios/paper/catalog.csv
 run_id: mrtl-p20
 method: mrtl
-seed: 20240612                     # seed 20240611 did worse on training approaches (README, Results)
+seed: 20240612                     # seed 20240611 did worse on training approaches (docs/findings.md)
 penetration: 0.2
 iterations: 400
 episodes_per_iteration: 12
