@@ -11,11 +11,12 @@
 #   deploy/headroom.sh BUILD_DIR CATALOG [FILTER [RESULTS.csv ...]]
 #
 # FILTER: eco-eval --filter conditions, e.g. split=test ("" for every scenario). RESULTS: eco-eval
-# outputs of other methods on those scenarios. ECO_JOBS: eco-eval workers. ECO_HEADROOM_OUT: where
-# the two IDM results are kept (default: a temporary folder, removed at the end).
+# outputs of other methods on those scenarios; an episode without a finished trip is left out,
+# and the number compared is printed where it differs. ECO_JOBS: eco-eval workers.
+# ECO_HEADROOM_OUT: where the two IDM results are kept (default: a temporary folder, removed).
 set -euo pipefail
 
-[ $# -ge 2 ] || { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+[ $# -ge 2 ] || { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 build="$(cd "$1" && pwd)"
 catalog="$2"
 filter="${3:-}"
@@ -40,11 +41,13 @@ for signals in planned approach_green; do
 done
 
 python3 - "$out/idm-planned.csv" "$out/idm-approach_green.csv" "$@" <<'PY'
-import csv, statistics, sys
+import csv, math, statistics, sys
 
 def read(path):
+    # Episodes without a counted trip have no per-vehicle means (eco-eval writes nan): left out.
     with open(path, newline="") as f:
-        return {(r["scenario_id"], r["seed"]): r for r in csv.DictReader(f)}
+        return {(r["scenario_id"], r["seed"]): r for r in csv.DictReader(f)
+                if math.isfinite(float(r["co2_g_per_veh"]))}
 
 idm, reference = read(sys.argv[1]), read(sys.argv[2])
 methods = [("signal-free reference", reference)]
