@@ -77,6 +77,9 @@ wait_for "$work/policy-b.log" "lost the SPaT service" 30 || fail "the policy did
 # Stale once an AV needs it (at 20 % a minute of simulated time may pass without one).
 wait_for "$work/policy-b.log" "SPaT of intersection .* is stale .*drive without it" 25 ||
   fail "the policy did not stop acting on the dead service's SPaT"
+# The simulator sees its SPaT reader's participant expire on its own schedule: a replacement
+# started before that could take the dead one's place between two of its ticks, unseen.
+wait_for "$work/sim.log" "lost the SPaT service" 30 || fail "the simulator did not log the lost SPaT service"
 start_spat spat-b
 wait_for "$work/policy-b.log" "SPaT of intersection .* is back" 25 || fail "SPaT did not come back"
 
