@@ -41,6 +41,16 @@ fs::path temp_dir(const std::string& name) {
   return dir;
 }
 
+// The first `approaches` approaches of the paper suite, generated into `dir`.
+scenario::GenerateReport paper_suite_prefix(const fs::path& dir, int approaches) {
+  scenario::GenerateOptions options;
+  options.out_dir = dir;
+  options.limit = approaches;
+  options.progress = false;
+  return scenario::generate_suite(scenario::load_suite(kSource / "configs/scenarios/paper.yaml"),
+                                  options);
+}
+
 // Builds `name`.net.xml in `dir` with netconvert from plain node and edge XML.
 void build_network(const fs::path& dir, const std::string& name, const std::string& nodes,
                    const std::string& edges) {
@@ -53,13 +63,9 @@ void build_network(const fs::path& dir, const std::string& name, const std::stri
 }
 
 TEST(SignalProgram, SumoRunsTheStatedGreenYellowAndRed) {
-  scenario::SuiteConfig suite = scenario::load_suite(kSource / "configs/scenarios/paper.yaml");
   const auto dir = temp_dir("signals");
-  scenario::GenerateOptions options;
-  options.out_dir = dir;
-  options.limit = 12;  // enough approaches to cover every left-turn treatment
-  options.progress = false;
-  const auto report = scenario::generate_suite(suite, options);
+  // Enough approaches to cover every left-turn treatment.
+  const auto report = paper_suite_prefix(dir, 12);
   std::set<std::string> treatments;
   for (const auto& e : report.scenarios) {
     if (e.penetration != 1.0) continue;
@@ -96,13 +102,8 @@ TEST(SignalProgram, SumoRunsTheStatedGreenYellowAndRed) {
 // junction, from which SUMO 1.15 let it start in front of oncoming cars): its one internal lane
 // leads to the outgoing lane, so it yields at the stop line.
 TEST(Junction, PermissiveLeftTurnersWaitAtTheStopLine) {
-  scenario::SuiteConfig suite = scenario::load_suite(kSource / "configs/scenarios/paper.yaml");
   const auto dir = temp_dir("permissive");
-  scenario::GenerateOptions options;
-  options.out_dir = dir;
-  options.limit = 12;
-  options.progress = false;
-  const auto report = scenario::generate_suite(suite, options);
+  const auto report = paper_suite_prefix(dir, 12);
   int permissive_lefts = 0;
   for (const auto& e : report.scenarios) {
     if (e.penetration != 1.0 || e.context.left_turn != scenario::LeftTurn::unprotected) continue;
@@ -235,13 +236,8 @@ emissions::FleetEmissions fleet_emissions() {
 // the approach are green and every other link red at every step, so next to nobody on the
 // approach stops, while under the planned signals most of its vehicles stop at the red.
 TEST(Episode, TheSignalFreeReferenceHoldsTheApproachGreenAndEveryOtherLinkRed) {
-  scenario::SuiteConfig suite = scenario::load_suite(kSource / "configs/scenarios/paper.yaml");
   const auto dir = temp_dir("approach_green");
-  scenario::GenerateOptions options;
-  options.out_dir = dir;
-  options.limit = 12;
-  options.progress = false;
-  const auto report = scenario::generate_suite(suite, options);
+  const auto report = paper_suite_prefix(dir, 12);
   auto emissions = fleet_emissions();
   std::set<std::string> treatments;
   for (const auto& e : report.scenarios) {
@@ -653,13 +649,9 @@ std::vector<std::string> at_risk_before_closed_permissive_line() {
 // approaching) and whose stop speed would carry it past the line in the step. SUMO's IDM alone
 // drives some of them onto the junction; with the bound none leaves its lane in that step.
 TEST(Safety, ADriverWaitingAtAPermissiveLineStaysBehindIt) {
-  scenario::SuiteConfig suite = scenario::load_suite(kSource / "configs/scenarios/paper.yaml");
   const auto dir = temp_dir("creep");
-  scenario::GenerateOptions options;
-  options.out_dir = dir;
-  options.limit = 12;  // 5 such moments under SUMO's IDM alone, 4 of them onto the junction
-  options.progress = false;
-  const auto report = scenario::generate_suite(suite, options);
+  // 5 such moments under SUMO's IDM alone, 4 of them onto the junction.
+  const auto report = paper_suite_prefix(dir, 12);
   auto emissions = fleet_emissions();
   sumo::EpisodeRunner runner(simulation(), emissions);
   std::map<bool, int> crept;  // bound on or off → drivers onto the junction past a closed line
