@@ -11,10 +11,16 @@
 # its AV type `rl` is renamed to the AVs' type here (`av`). Its vehicles are inserted on feeder
 # roads upstream of the approach A2TL and measured from insertion. Every vehicle type gets the
 # fleet's default emission class (configs/emissions/fleet.yaml); the peer draws a class per
-# vehicle. ECO_JOBS: eco-eval workers.
+# vehicle.
+#
+# A second baseline is printed beside IDM: the same routes with every vehicle one of the peer's
+# sampled human drivers (IDM, about 0.74 m/s² of acceleration; deploy/peer_all_human_routes.py),
+# all left to SUMO. With the suite's vehicle types the AVs' and the humans' SUMO parameters are
+# the same, so there IDM is this baseline; the peer's AV type keeps SUMO's defaults (2.6 m/s²),
+# so here the two differ. ECO_JOBS: eco-eval workers.
 set -euo pipefail
 
-[ $# -ge 1 ] || { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+[ $# -ge 1 ] || { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 build="$(cd "$1" && pwd)"
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 peer="${2:-$root/../shared/data/peer-scenarios/intersectionzoo-b21}"
@@ -29,6 +35,8 @@ eval_="$build/services/eval/eco-eval"
 mkdir -p "$work"
 catalog="$work/catalog.csv"
 echo "scenario_id,approach_id,lane_length_m,inflow_veh_h,speed_limit_m_s,lanes,green_s,red_s,left_turn,penetration,split,phase_count,yellow_s,cycle_s,demand_duration_s,approach_edge,tls_id,net_file,route_file,sumocfg_file" >"$catalog"
+humans="$work/humans.csv"
+head -1 "$catalog" >"$humans"
 for case in "p20 0.2 p0.2-seed0" "p100 1 p1.0-seed0"; do
   read -r tag penetration folder <<<"$case"
   [ -f "$peer/$folder/net.net.xml" ] && [ -f "$peer/$folder/routes.rou.xml" ] ||
@@ -42,6 +50,11 @@ for case in "p20 0.2 p0.2-seed0" "p100 1 p1.0-seed0"; do
   printf '<configuration><input><net-file value="net.net.xml"/><route-files value="routes.rou.xml"/></input></configuration>\n' \
     >"$work/$tag/scenario.sumocfg"
   echo "a9021-$tag,a9021,229,800,13.89,2,27,27,none,$penetration,test,1,3,60,1025,A2TL,TL,$tag/net.net.xml,$tag/routes.rou.xml,$tag/scenario.sumocfg" >>"$catalog"
+  # The all-human baseline's files, in a catalog of their own that only IDM runs.
+  "$root/deploy/peer_all_human_routes.py" "$peer/p0.2-seed0/routes.rou.xml" \
+    "$work/$tag/routes.rou.xml" "$work/$tag/humans.rou.xml"
+  sed 's/routes.rou.xml/humans.rou.xml/' "$work/$tag/scenario.sumocfg" >"$work/$tag/humans.sumocfg"
+  echo "a9021-$tag,a9021,229,800,13.89,2,27,27,none,$penetration,test,1,3,60,1025,A2TL,TL,$tag/net.net.xml,$tag/humans.rou.xml,$tag/humans.sumocfg" >>"$humans"
 done
 
 run() {  # label method filter [policy]
@@ -50,6 +63,7 @@ run() {  # label method filter [policy]
     ${policy:+--policy "$policy"} --jobs "$jobs" --quiet --out "$work/$label.csv" >/dev/null
 }
 run idm idm ""
+"$eval_" --catalog "$humans" --method idm --jobs "$jobs" --quiet --out "$work/humans-idm.csv" >/dev/null
 run nominal nominal ""
 for method in mrtl mtl; do
   run "$method-p20" "$method" penetration=0.2 "$root/configs/policies/$method-p20/policy.eco"
@@ -61,29 +75,33 @@ import csv, os, sys
 work = sys.argv[1]
 def rows(name):
     return {r["penetration"]: r for r in csv.DictReader(open(os.path.join(work, name + ".csv")))}
-idm = rows("idm")
+baselines = {"idm": ("IDM", rows("idm")),
+             "humans": ("IDM with every vehicle one of the peer's human drivers",
+                        rows("humans-idm"))}
 methods = {"nominal": rows("nominal")}
 for m in ("mrtl", "mtl"):
     methods[m] = {**rows(m + "-p20"), **rows(m + "-p100")}
 def change(a, b):
     return f"{100 * (float(a) / float(b) - 1):+.2f} %" if float(b) > 0 else "–"
-print("IntersectionZoo b21, one episode per penetration; changes against IDM")
-print(f"{'method':8s} {'AVs':>5s} {'CO2 trip':>10s} {'CO2 approach':>13s} {'speed':>9s} "
-      f"{'throughput':>11s} {'stopped s':>10s}")
-for pen in ("0.2", "1"):
-    b = idm[pen]
-    print(f"{'idm':8s} {float(pen):5.0%} {float(b['co2_g_per_veh']):8.1f} g "
-          f"{float(b['approach_co2_g_per_veh']):11.1f} g {float(b['mean_speed_m_s']):5.2f} m/s "
-          f"{b['throughput_veh']:>7s} veh {float(b['stopped_time_s']):10.1f}")
-    for name, m in methods.items():
-        r = m[pen]
-        if int(r["vehicles_counted"]) == 0 or int(b["vehicles_counted"]) == 0:
-            print(f"{name:8s} {float(pen):5.0%} no finished trip")
-            continue
-        print(f"{name:8s} {float(pen):5.0%} {change(r['co2_g_per_veh'], b['co2_g_per_veh']):>10s} "
-              f"{change(r['approach_co2_g_per_veh'], b['approach_co2_g_per_veh']):>13s} "
-              f"{change(r['mean_speed_m_s'], b['mean_speed_m_s']):>9s} "
-              f"{change(r['throughput_veh'], b['throughput_veh']):>11s} "
-              f"{float(r['stopped_time_s']):10.1f}")
+for label, (title, baseline) in baselines.items():
+    print(f"IntersectionZoo b21, one episode per penetration; changes against {title}")
+    print(f"{'method':8s} {'AVs':>5s} {'CO2 trip':>10s} {'CO2 approach':>13s} {'speed':>9s} "
+          f"{'throughput':>11s} {'stopped s':>10s}")
+    for pen in ("0.2", "1"):
+        b = baseline[pen]
+        print(f"{label:8s} {float(pen):5.0%} {float(b['co2_g_per_veh']):8.1f} g "
+              f"{float(b['approach_co2_g_per_veh']):11.1f} g {float(b['mean_speed_m_s']):5.2f} m/s "
+              f"{b['throughput_veh']:>7s} veh {float(b['stopped_time_s']):10.1f}")
+        for name, m in methods.items():
+            r = m[pen]
+            if int(r["vehicles_counted"]) == 0 or int(b["vehicles_counted"]) == 0:
+                print(f"{name:8s} {float(pen):5.0%} no finished trip")
+                continue
+            print(f"{name:8s} {float(pen):5.0%} "
+                  f"{change(r['co2_g_per_veh'], b['co2_g_per_veh']):>10s} "
+                  f"{change(r['approach_co2_g_per_veh'], b['approach_co2_g_per_veh']):>13s} "
+                  f"{change(r['mean_speed_m_s'], b['mean_speed_m_s']):>9s} "
+                  f"{change(r['throughput_veh'], b['throughput_veh']):>11s} "
+                  f"{float(r['stopped_time_s']):10.1f}")
 print(f"results: {work}")
 PY
