@@ -96,7 +96,7 @@ std::string routes_xml(const ApproachContext& context, const Intersection& inter
 
   std::string out = "<routes>\n";
   out += vtype(kHumanType, suite.human, "yellow");
-  out += vtype(kAvType, suite.human, "red");
+  out += vtype(kAvType, suite.av, "red");
   for (const auto& link : intersection.links) {
     const std::string id = route_id(link.leg, link.movement);
     if (out.find("\"" + id + "\"") != std::string::npos) continue;

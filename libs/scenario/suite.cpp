@@ -47,6 +47,25 @@ std::vector<LeftTurn> read_left_turns(const Section& context) {
   return out;
 }
 
+// A driver model's keys over `defaults`. The AVs' desired speed is the limit, so only the
+// humans' section takes a speed factor spread.
+DriverModel read_driver(const Section& section, DriverModel d, bool with_speed_spread) {
+  d.accel_m_s2 = section.number_or("accel_m_s2", {0.1, 10}, d.accel_m_s2);
+  d.decel_m_s2 = section.number_or("decel_m_s2", {0.1, 15}, d.decel_m_s2);
+  d.emergency_decel_m_s2 =
+      section.number_or("emergency_decel_m_s2", {d.decel_m_s2, 20}, d.emergency_decel_m_s2);
+  d.tau_s = section.number_or("tau_s", {0.1, 5}, d.tau_s);
+  d.min_gap_m = section.number_or("min_gap_m", {0, 20}, d.min_gap_m);
+  d.delta = section.number_or("delta", {1, 10}, d.delta);
+  d.length_m = section.number_or("length_m", {1, 30}, d.length_m);
+  if (with_speed_spread) {
+    d.speed_factor_dev = section.number_or("speed_factor_dev", {0, 0.5}, d.speed_factor_dev);
+  }
+  d.stepping_s = section.number_or("stepping_s", {0.01, 1}, d.stepping_s);
+  section.reject_unknown_keys();
+  return d;
+}
+
 std::vector<double> read_penetrations(const Section& root) {
   if (!root.has("penetrations")) {
     root.section_or_empty("penetrations");
@@ -130,19 +149,9 @@ SuiteConfig load_suite(const std::filesystem::path& file) {
                                      " s so that the side streets keep min_side_green_s");
   }
 
-  const Section human = root.section_or_empty("human_driver");
-  DriverModel& h = suite.human;
-  h.accel_m_s2 = human.number_or("accel_m_s2", {0.1, 10}, h.accel_m_s2);
-  h.decel_m_s2 = human.number_or("decel_m_s2", {0.1, 15}, h.decel_m_s2);
-  h.emergency_decel_m_s2 =
-      human.number_or("emergency_decel_m_s2", {h.decel_m_s2, 20}, h.emergency_decel_m_s2);
-  h.tau_s = human.number_or("tau_s", {0.1, 5}, h.tau_s);
-  h.min_gap_m = human.number_or("min_gap_m", {0, 20}, h.min_gap_m);
-  h.delta = human.number_or("delta", {1, 10}, h.delta);
-  h.length_m = human.number_or("length_m", {1, 30}, h.length_m);
-  h.speed_factor_dev = human.number_or("speed_factor_dev", {0, 0.5}, h.speed_factor_dev);
-  h.stepping_s = human.number_or("stepping_s", {0.01, 1}, h.stepping_s);
-  human.reject_unknown_keys();
+  suite.human = read_driver(root.section_or_empty("human_driver"), suite.human, true);
+  suite.av = root.has("av_driver") ? read_driver(root.section("av_driver"), suite.human, false)
+                                   : suite.human;
 
   root.reject_unknown_keys();
   return suite;

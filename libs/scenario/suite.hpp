@@ -31,8 +31,7 @@ struct TurnShares {
   double right = 0.1;
 };
 
-// Human drivers: SUMO's IDM with these parameters; AVs share them so that uncontrolled AVs are
-// exactly the IDM baseline.
+// A vehicle type on SUMO's IDM: the human drivers', and the AVs' where SUMO drives them.
 struct DriverModel {
   double accel_m_s2 = 2.6;
   double decel_m_s2 = 4.5;
@@ -41,7 +40,8 @@ struct DriverModel {
   double min_gap_m = 2.5;
   double delta = 4.0;
   double length_m = 5.0;
-  double speed_factor_dev = 0.1;  // humans' desired speed = limit × N(1, dev), cut to ±2 dev
+  double speed_factor_dev = 0.1;  // humans' desired speed = limit × N(1, dev), cut to ±2 dev;
+                                  // AVs' desired speed is the limit
   // SUMO's IDM integrates its acceleration in sub-steps of this length within each simulation
   // step (SUMO's `stepping`).
   double stepping_s = 0.25;
@@ -68,6 +68,11 @@ struct SuiteConfig {
   double demand_duration_s = 1100.0;  // arrivals are generated over [0, demand_duration_s)
   SignalSettings signal;
   DriverModel human;
+  // The AVs' SUMO type, what drives them wherever their controller leaves them to SUMO (and the
+  // whole way under IDM). By default the humans': uncontrolled AVs are then exactly human
+  // drivers, and the IDM baseline at any penetration is an all-human fleet. A suite that gives
+  // the AVs other parameters (`av_driver:`) finds that all-human baseline at penetration 0.
+  DriverModel av;
   std::filesystem::path source;  // the file it was read from
 };
 

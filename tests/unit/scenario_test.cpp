@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 
@@ -280,8 +281,8 @@ TEST(Routes, DeterministicCommonRandomNumbers) {
   EXPECT_NEAR(static_cast<double>(avs20) / approach, 0.2, 0.06);
 }
 
-// Humans and AVs share the suite's IDM, its sub-step length included, so that an AV left to
-// SUMO drives exactly as a human would.
+// Humans and AVs share the suite's IDM by default, its sub-step length included, so that an AV
+// left to SUMO drives exactly as a human would.
 TEST(Routes, BothVehicleTypesCarryTheSuitesIdm) {
   const SuiteConfig s = load_suite(kPaperSuite);
   ASSERT_DOUBLE_EQ(s.human.stepping_s, 0.25);
@@ -295,6 +296,42 @@ TEST(Routes, BothVehicleTypesCarryTheSuitesIdm) {
     EXPECT_EQ((*it)[2], "0.250") << (*it)[1];
   }
   EXPECT_EQ(types, (std::set<std::string>{kHumanType, kAvType}));
+}
+
+// A suite may give the AVs a SUMO type of their own (av_driver:), over the humans' keys.
+TEST(Routes, AnAvDriverSectionGivesTheAvsTheirOwnIdm) {
+  std::string text = paper_text();
+  const std::string from =
+      "human_driver:               # SUMO's IDM; SUMO's defaults\n  accel_m_s2: 2.6";
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "human_driver:\n  accel_m_s2: 0.74");
+  text += "\nav_driver:\n  accel_m_s2: 2.6\n  tau_s: 0.8\n";
+  const auto file = std::filesystem::temp_directory_path() / "eco_av_driver_suite.yaml";
+  std::ofstream(file) << text;
+  const SuiteConfig s = load_suite(file);
+  EXPECT_DOUBLE_EQ(s.human.accel_m_s2, 0.74);
+  EXPECT_DOUBLE_EQ(s.av.accel_m_s2, 2.6);
+  EXPECT_DOUBLE_EQ(s.av.tau_s, 0.8);
+  EXPECT_DOUBLE_EQ(s.av.decel_m_s2, s.human.decel_m_s2);  // the humans' where not given
+  const ApproachContext c = sample_approach(s, 3);
+  const std::string xml = routes_xml(c, design_intersection(c, s), s, 0.2, 0);
+  static const std::regex re(
+      "<vType id=\"([^\"]+)\"[^>]* accel=\"([^\"]+)\"[^>]* tau=\"([^\"]+)\"");
+  std::map<std::string, std::pair<std::string, std::string>> types;
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), re); it != std::sregex_iterator();
+       ++it) {
+    types[(*it)[1]] = {(*it)[2], (*it)[3]};
+  }
+  EXPECT_EQ(types[kHumanType], std::make_pair(std::string("0.740"), std::string("1.000")));
+  EXPECT_EQ(types[kAvType], std::make_pair(std::string("2.600"), std::string("0.800")));
+
+  // Without the section the AVs share the humans' type, the suite's default.
+  EXPECT_DOUBLE_EQ(load_suite(kPaperSuite).av.accel_m_s2, load_suite(kPaperSuite).human.accel_m_s2);
+  // The AVs' desired speed is the limit: a speed spread for them is refused by name.
+  const auto m =
+      load_error("min_side_green_s: 5", "min_side_green_s: 5\nav_driver:\n  speed_factor_dev: 0.1");
+  EXPECT_NE(m.find("unknown key 'av_driver.speed_factor_dev'"), std::string::npos) << m;
 }
 
 TEST(Routes, ArrivalRateMatchesInflow) {
