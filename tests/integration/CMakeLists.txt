@@ -95,6 +95,10 @@ set_tests_properties(training_netns PROPERTIES LABELS integration TIMEOUT 300 SK
 add_test(NAME report COMMAND ${CMAKE_CURRENT_LIST_DIR}/report.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(report PROPERTIES LABELS integration TIMEOUT 120 ENVIRONMENT "${services_environment}")
 
+add_test(NAME all_human_baseline COMMAND ${CMAKE_CURRENT_LIST_DIR}/all_human_baseline.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(all_human_baseline PROPERTIES LABELS integration TIMEOUT 120
+                                                   ENVIRONMENT "${services_environment}")
+
 add_test(NAME peer_case COMMAND ${CMAKE_CURRENT_LIST_DIR}/peer_case.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(peer_case PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77
                                           ENVIRONMENT "${services_environment}")
