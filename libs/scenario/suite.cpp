@@ -47,8 +47,8 @@ std::vector<LeftTurn> read_left_turns(const Section& context) {
   return out;
 }
 
-// A driver model's keys over `defaults`. The AVs' desired speed is the limit, so only the
-// humans' section takes a speed factor spread.
+// A driver model's keys over the defaults in `d`. The AVs' desired speed is the limit, so only
+// the humans' section takes a speed factor spread.
 DriverModel read_driver(const Section& section, DriverModel d, bool with_speed_spread) {
   d.accel_m_s2 = section.number_or("accel_m_s2", {0.1, 10}, d.accel_m_s2);
   d.decel_m_s2 = section.number_or("decel_m_s2", {0.1, 15}, d.decel_m_s2);
@@ -63,6 +63,11 @@ DriverModel read_driver(const Section& section, DriverModel d, bool with_speed_s
   }
   d.stepping_s = section.number_or("stepping_s", {0.01, 1}, d.stepping_s);
   section.reject_unknown_keys();
+  // An inherited emergency deceleration may lie below a deceleration given here.
+  if (d.emergency_decel_m_s2 < d.decel_m_s2) {
+    throw section.error("emergency_decel_m_s2",
+                        "must be at least decel_m_s2 (" + std::to_string(d.decel_m_s2) + ")");
+  }
   return d;
 }
 

@@ -332,6 +332,10 @@ TEST(Routes, AnAvDriverSectionGivesTheAvsTheirOwnIdm) {
   const auto m =
       load_error("min_side_green_s: 5", "min_side_green_s: 5\nav_driver:\n  speed_factor_dev: 0.1");
   EXPECT_NE(m.find("unknown key 'av_driver.speed_factor_dev'"), std::string::npos) << m;
+  // A deceleration above the emergency deceleration it inherits is refused by name.
+  const auto e =
+      load_error("min_side_green_s: 5", "min_side_green_s: 5\nav_driver:\n  decel_m_s2: 6");
+  EXPECT_NE(e.find("av_driver.emergency_decel_m_s2"), std::string::npos) << e;
 }
 
 TEST(Routes, ArrivalRateMatchesInflow) {
