@@ -21,29 +21,53 @@ episode() {  # name extra-args...: one nominal episode of a0001-p20 against fres
   kill "${pids[@]}" 2>/dev/null || true; wait 2>/dev/null || true; pids=()
 }
 
+# Both episodes must see the same inputs to give the same results: an episode whose SPaT came
+# late at some tick (a loaded machine; the services tolerate it, tests/integration/
+# dds_deployment.sh covers how) is run again, up to 3 times.
+fresh() { grep -q "stale SPaT 0," "$work/sim-$1.log"; }
+
 echo "== the episode in process"
-episode in_process
+for _ in 1 2 3; do
+  episode in_process
+  fresh in_process && break
+  echo "stale SPaT in the episode: again"
+done
+fresh in_process || fail "the in-process episode saw stale SPaT three times"
 
 echo "== the same episode in sumo-gui"
 # A virtual X display of its own: Xvfb picks a free display number and writes it to fd 3.
 Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$work/display" 2>"$work/xvfb.log" &
-pids+=($!)
+xvfb_pid=$!
+pids+=("$xvfb_pid")
 wait_for "$work/display" "[0-9]" 10 || fail "Xvfb did not start"
 export DISPLAY=":$(cat "$work/display")"
-start_spat spat-gui
-start_policy policy-gui
-"$sim" --config "$src/configs/services/simulator.yaml" --evaluation "$short" --catalog "$catalog" \
-  --scenario a0001-p20 --domain "$domain" --out "$work/gui.csv" --method-label nominal --gui \
-  >"$work/sim-gui.log" 2>&1 &
-sim_pid=$!
-for _ in $(seq 1 300); do
-  # sumo-gui's main window is titled "<network file> - SUMO <version>".
-  xwininfo -root -tree 2>/dev/null | grep ' - SUMO [0-9]' >"$work/window.txt" && break
-  sleep 0.1
+for _ in 1 2 3; do
+  rm -f "$work/window.txt"
+  start_spat spat-gui
+  start_policy policy-gui
+  "$sim" --config "$src/configs/services/simulator.yaml" --evaluation "$short" --catalog "$catalog" \
+    --scenario a0001-p20 --domain "$domain" --out "$work/gui.csv" --method-label nominal --gui \
+    >"$work/sim-gui.log" 2>&1 &
+  sim_pid=$!
+  for _ in $(seq 1 300); do
+    # sumo-gui's main window is titled "<network file> - SUMO <version>".
+    xwininfo -root -tree 2>/dev/null | grep ' - SUMO [0-9]' >"$work/window.txt" && break
+    sleep 0.1
+  done
+  wait "$sim_pid" || fail "the sumo-gui episode failed"
+  # The services of this try stop before the next starts its own; the display stays.
+  for pid in "${pids[@]}"; do
+    [ "$pid" = "$xvfb_pid" ] && continue
+    kill "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
+  done
+  pids=("$xvfb_pid")
+  [ -s "$work/window.txt" ] || fail "no sumo-gui window appeared"
+  fresh gui && break
+  echo "stale SPaT in the episode: again"
 done
-wait "$sim_pid" || fail "the sumo-gui episode failed"
 kill "${pids[@]}" 2>/dev/null || true; wait 2>/dev/null || true; pids=()
-[ -s "$work/window.txt" ] || fail "no sumo-gui window appeared"
+fresh gui || fail "the sumo-gui episode saw stale SPaT three times"
 echo "window: $(sed 's/^ *//' "$work/window.txt")"
 python3 "$src/tests/integration/same_results.py" "$work/in_process.csv" "$work/gui.csv" 1 ||
   fail "sumo-gui and in-process results differ"
