@@ -54,7 +54,7 @@ for case in "p20 0.2 p0.2-seed0" "p100 1 p1.0-seed0"; do
   "$root/deploy/peer_all_human_routes.py" "$peer/p0.2-seed0/routes.rou.xml" \
     "$work/$tag/routes.rou.xml" "$work/$tag/humans.rou.xml"
   sed 's/routes.rou.xml/humans.rou.xml/' "$work/$tag/scenario.sumocfg" >"$work/$tag/humans.sumocfg"
-  echo "a9021-$tag,a9021,229,800,13.89,2,27,27,none,$penetration,test,1,3,60,1025,A2TL,TL,$tag/net.net.xml,$tag/humans.rou.xml,$tag/humans.sumocfg" >>"$humans"
+  tail -1 "$catalog" | sed "s#$tag/routes.rou.xml#$tag/humans.rou.xml#; s#$tag/scenario.sumocfg#$tag/humans.sumocfg#" >>"$humans"
 done
 
 run() {  # label method filter [policy]
