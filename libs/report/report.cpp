@@ -13,6 +13,7 @@
 #include "report/comparison.hpp"
 #include "report/format.hpp"
 #include "report/noise_sweep.hpp"
+#include "report/residual.hpp"
 #include "report/safety.hpp"
 #include "report/table1.hpp"
 
@@ -121,6 +122,24 @@ std::vector<NoisySafety> noisy_safety(const fs::path& dir, const ResultsFile& id
 
 PairFilter split_is(const std::string& split) {
   return [split](const Paired& p) { return p.method.row.split == split; };
+}
+
+// MRTL against the nominal controller on one suite, per split where `splits` (the paper's
+// suite), else over the whole suite; nothing when either method is missing.
+std::vector<ResidualRow> suite_residual(const Suite& s, const std::string& set, bool splits,
+                                        const BootstrapOptions& bootstrap) {
+  const auto mrtl = s.methods.find("mrtl");
+  const auto nominal = s.methods.find("nominal");
+  if (mrtl == s.methods.end() || nominal == s.methods.end()) return {};
+  const auto pairs = pair_with_baseline(mrtl->second, nominal->second);
+  auto rows = residual_rows(set, pairs, {}, bootstrap);
+  if (splits) {
+    for (const std::string split : {"train", "test"}) {
+      const auto part = residual_rows(split, pairs, split_is(split), bootstrap);
+      rows.insert(rows.end(), part.begin(), part.end());
+    }
+  }
+  return rows;
 }
 
 // profiles.csv: per scenario the context vector and each method's emission benefit (the
@@ -244,6 +263,11 @@ void write_report(const ReportOptions& o, std::ostream& log) {
   write_file_atomically(o.out_dir / "table1.csv", csv);
   write_file_atomically(o.out_dir / "table1.md", table1_markdown(all));
 
+  auto residual = suite_residual(main, "all", true, bs);
+  const auto wide_residual = suite_residual(wide, "out-of-range", false, bs);
+  residual.insert(residual.end(), wide_residual.begin(), wide_residual.end());
+  write_file_atomically(o.out_dir / "residual.csv", residual_csv(residual));
+
   const auto main_safety = suite_safety(main);
   const auto wide_safety = suite_safety(wide);
   auto all_safety = main_safety;
@@ -316,6 +340,13 @@ void write_report(const ReportOptions& o, std::ostream& log) {
           (wide.idm ? table1_markdown(wider, details)
                     : "not evaluated — " + wide.idm_missing + ".\n") +
           "\n";
+    md += "### What the residual adds: MRTL against the nominal controller\n\n";
+    md += residual.empty()
+              ? std::string("Needs both MRTL's and the nominal controller's results.\n\n")
+              : "MRTL's change against the nominal controller it corrects, paired on the same "
+                "scenarios (the nominal controller as the baseline; intervals as above); *CO2 "
+                "lower*: share of scenarios where MRTL emits less. Data: `" +
+                    images + "residual.csv`.\n\n" + residual_markdown(residual) + "\n";
     md +=
         "### Safety\n\nSummed over every episode, every vehicle in the network (humans "
         "included): vehicles involved in collisions as SUMO counts them (junctions included), "

@@ -85,6 +85,10 @@ grep -q "| Nominal policy | 100 % | 6 | 0 | 0 | 6 | 0 | 0 | 42 |" "$work/out/REA
 grep -q "^paper:sigma2=1.0,Nominal policy,1,6,0,0,6,0,0,42$" "$work/out/safety.csv" ||
   fail "safety csv under control noise"
 grep -q "Out-of-range set" "$work/out/README.md" || fail "report sections"
+# Without MRTL's results the residual's section says so, and its CSV holds the header alone.
+grep -q "Needs both MRTL's and the nominal controller's results" "$work/out/README.md" ||
+  fail "residual section without MRTL"
+[ "$(wc -l < "$work/out/residual.csv")" -eq 1 ] || fail "residual csv without MRTL"
 grep -q "](out/figure3-profiles.png)" "$readme" || fail "README links"
 grep -q "^tail$" "$readme" && ! grep -q "^old$" "$readme" || fail "README splice"
 

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "report/comparison.hpp"
+#include "report/residual.hpp"
 #include "report/results_file.hpp"
 #include "report/safety.hpp"
 #include "report/statistics.hpp"
@@ -200,6 +201,35 @@ TEST(ReportTable, CellsCarryBothFormsAndThePapersNumbers) {
   EXPECT_EQ(table1_markdown(t, false).find("| per-scenario mean [95 % CI] |"), std::string::npos);
   const std::string csv = table1_csv_rows(t);
   EXPECT_NE(csv.find("all,neuralmoves,mtl,0.2,co2,not_evaluated"), std::string::npos) << csv;
+}
+
+TEST(ReportResidual, MrtlAgainstTheNominalControllerByHand) {
+  // MRTL against the nominal controller at 20 %: s1 81 vs 90 (−10 %), s2 220 vs 220 (0 %), s3 88
+  // vs 80 (+10 %, the test split); nothing at 100 %.
+  const std::vector<Row> mrtl = {
+      {"s1", 0.2, 81, 11, 1000}, {"s2", 0.2, 220, 9, 1100}, {"s3", 0.2, 88, 5.5, 450, "test"}};
+  const auto pairs =
+      pair_with_baseline(read_results(write_results("mrtl.csv", "mrtl", mrtl)),
+                         read_results(write_results("nominal.csv", "nominal", kNominal)));
+  const auto rows = residual_rows("all", pairs, {}, {200, 1});
+  ASSERT_EQ(rows.size(), 6u);  // CO2, speed, throughput at 20 % and 100 %
+  EXPECT_EQ(rows[0].metric, Metric::co2);
+  EXPECT_EQ(rows[0].stats.n, 3u);
+  EXPECT_NEAR(rows[0].stats.mean_pct, 0.0, 1e-12);
+  EXPECT_NEAR(rows[0].stats.pooled_pct, 100.0 * (389.0 - 390.0) / 390.0, 1e-12);
+  EXPECT_NEAR(rows[0].stats.share_improved, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(rows[1].stats.mean_pct, 10.0 / 3.0, 1e-12);  // speed: s3 5.5 vs 5
+  EXPECT_EQ(rows[3].stats.n, 0u);
+
+  const auto test = residual_rows(
+      "test", pairs, [](const Paired& p) { return p.method.row.split == "test"; }, {200, 1});
+  EXPECT_EQ(test[0].stats.n, 1u);
+  EXPECT_NEAR(test[0].stats.mean_pct, 10.0, 1e-12);
+  const std::string md = residual_markdown(test);
+  EXPECT_NE(md.find("| test | 20 % | 1 | +10.00 % [+10.00 %, +10.00 %] | +10.00 % | 0.0 % |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(residual_csv(rows).find("all,0.2,co2,3,0,"), std::string::npos) << residual_csv(rows);
 }
 
 using eco::test::error_of;
