@@ -17,7 +17,7 @@ reward:                            # r = speed · v + co2_g · e, e in g/s (the 
   speed: 1.0
   co2_g: -7.57
   scale: 0.01                      # the learner sees r × scale
-  credit: lane                     # each AV gets its lane's mean r (README: Training), ego: its own
+  credit: ego                      # its own r (docs/findings.md: ego beat the lane mean at 100 %); lane: its lane's mean
 ppo_file: ppo-paper.yaml
 workers:
   local: 2                         # rollout worker processes started by the trainer
