@@ -10,6 +10,7 @@ ppo:
   max_grad_norm: 0.5
   adam_eps: 1.0e-5
   learning_rate: 0.005        # shared; actor_learning_rate / critic_learning_rate override it
+  learning_rate_schedule: constant   # or linear: falling with the iterations left
   normalize_advantages: true
   value_clip_range: 0         # 0: unclipped value loss
   target_kl: 0                # 0: off; else an update stops once its KL exceeds 1.5 × this

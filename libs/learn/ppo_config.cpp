@@ -1,5 +1,6 @@
 #include "learn/ppo_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -51,6 +52,10 @@ PpoConfig read_ppo_config(const config::Section& s) {
   const double lr = s.number_or("learning_rate", {0, 1}, c.actor_learning_rate);
   c.actor_learning_rate = s.number_or("actor_learning_rate", {0, 1}, lr);
   c.critic_learning_rate = s.number_or("critic_learning_rate", {0, 1}, lr);
+  c.learning_rate_schedule =
+      s.choice_or("learning_rate_schedule", {"constant", "linear"}, "constant") == "linear"
+          ? PpoConfig::LearningRateSchedule::linear
+          : PpoConfig::LearningRateSchedule::constant;
   c.normalize_advantages = s.boolean_or("normalize_advantages", c.normalize_advantages);
   c.value_clip_range = s.number_or("value_clip_range", {0, 1e6}, c.value_clip_range);
   c.target_kl = s.number_or("target_kl", {0, 10}, c.target_kl);
@@ -68,6 +73,15 @@ PpoConfig read_ppo_config(const config::Section& s) {
   c.seed = static_cast<std::uint64_t>(s.integer_or("seed", {0, 9007199254740992.0}, 0));
   s.reject_unknown_keys();
   return c;
+}
+
+LearningRates learning_rates_at(const PpoConfig& c, long iteration, long iterations) {
+  if (c.learning_rate_schedule == PpoConfig::LearningRateSchedule::constant || iterations <= 0) {
+    return {c.actor_learning_rate, c.critic_learning_rate};
+  }
+  const double left =
+      std::clamp(1.0 - static_cast<double>(iteration) / static_cast<double>(iterations), 0.0, 1.0);
+  return {c.actor_learning_rate * left, c.critic_learning_rate * left};
 }
 
 PpoConfig load_ppo_config(const std::filesystem::path& file) {
@@ -93,8 +107,13 @@ std::string to_yaml(const PpoConfig& c) {
       << "  max_grad_norm: " << c.max_grad_norm << "\n"
       << "  adam_eps: " << c.adam_eps << "\n"
       << "  actor_learning_rate: " << c.actor_learning_rate << "\n"
-      << "  critic_learning_rate: " << c.critic_learning_rate << "\n"
-      << "  normalize_advantages: " << (c.normalize_advantages ? "true" : "false") << "\n"
+      << "  critic_learning_rate: " << c.critic_learning_rate << "\n";
+  // Written only where it is not the default, so that a run of a config without the key records
+  // the same text as before the key existed.
+  if (c.learning_rate_schedule == PpoConfig::LearningRateSchedule::linear) {
+    out << "  learning_rate_schedule: linear\n";
+  }
+  out << "  normalize_advantages: " << (c.normalize_advantages ? "true" : "false") << "\n"
       << "  value_clip_range: " << c.value_clip_range << "\n"
       << "  target_kl: " << c.target_kl << "\n"
       << "  actor_hidden: " << yaml_list(c.actor_hidden) << "\n"

@@ -25,6 +25,11 @@ struct PpoConfig {
   double adam_eps = 1e-5;
   double actor_learning_rate = 0.005;
   double critic_learning_rate = 0.005;
+  // constant: the rates above throughout. linear: both fall with the iterations left, from the
+  // rates above at iteration 0 to 1/N of them at the last of the run's N (Stable-Baselines3's
+  // linear schedule), so that late updates refine the policy instead of carrying it on.
+  enum class LearningRateSchedule { constant, linear };
+  LearningRateSchedule learning_rate_schedule = LearningRateSchedule::constant;
   bool normalize_advantages = true;  // per minibatch
   // 0 leaves the value loss unclipped; otherwise the value may move at most this far from its
   // value at sampling time before the loss stops rewarding it (as in PPO2).
@@ -53,6 +58,12 @@ struct PpoConfig {
 };
 
 PpoConfig read_ppo_config(const config::Section& ppo);
+// The actor's and the critic's rates at `iteration` (0-based) of a run of `iterations`.
+struct LearningRates {
+  double actor = 0.0;
+  double critic = 0.0;
+};
+LearningRates learning_rates_at(const PpoConfig& config, long iteration, long iterations);
 // Reads the `ppo:` section of a YAML file; the file may hold other sections too.
 PpoConfig load_ppo_config(const std::filesystem::path& file);
 // The configuration as a `ppo:` YAML section that read_ppo_config reads back to the same values;

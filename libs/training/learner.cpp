@@ -108,6 +108,9 @@ IterationReport Learner::update(const std::vector<TaskResult>& results, double r
   if (config_.ppo.normalize_observations) normalise(batch, normalizer_);
   for (float& r : batch.rewards) r = static_cast<float>(r * config_.reward_scale);
   if (config_.ppo.scale_rewards) reward_scaler_.scale(batch);
+  const learn::LearningRates rates =
+      learn::learning_rates_at(config_.ppo, report.iteration, config_.iterations);
+  ppo_.set_learning_rates(rates.actor, rates.critic);
   report.ppo = ppo_.update(batch);
   // The next version normalises with what this iteration saw as well.
   if (config_.ppo.normalize_observations && raw.cols() > 0) normalizer_.update(raw);

@@ -93,6 +93,33 @@ training::TaskResult result(std::size_t steps) {
   return r;
 }
 
+TEST(Learner, ALinearLearningRateScheduleSlowsTheLaterUpdates) {
+  // Two runs of 2 iterations on the same batches, one with the linear schedule: the first
+  // update (the full rate in both) is the same, the second (half the rate) is not.
+  auto config = training::load_training_config(std::filesystem::path(ECO_SOURCE_DIR) /
+                                               "configs/training/mrtl-p20.yaml");
+  config.iterations = 2;
+  config.ppo.critic_warmup_iterations = 0;
+  training::Learner constant(config);
+  config.ppo.learning_rate_schedule = learn::PpoConfig::LearningRateSchedule::linear;
+  training::Learner linear(config);
+  const std::vector<training::TaskResult> batch = {result(40)};
+  const auto params = [](const training::Learner& l) {
+    const auto p = l.policy(true);
+    Eigen::VectorXf all(p.actor.parameters().size() + p.critic->parameters().size());
+    all << p.actor.parameters(), p.critic->parameters();
+    return all;
+  };
+  const Eigen::VectorXf start = params(constant);
+  constant.update(batch, 0.0);
+  linear.update(batch, 0.0);
+  EXPECT_NE(params(constant), start);
+  EXPECT_EQ(params(constant), params(linear));
+  constant.update(batch, 0.0);
+  linear.update(batch, 0.0);
+  EXPECT_NE(params(constant), params(linear));
+}
+
 TEST(Wire, TransitionsSurviveChunkingInAnyOrder) {
   const auto sent = result(40);
   auto chunks = training::chunk_messages("run", sent, 1000);

@@ -26,6 +26,7 @@ TEST(PpoConfig, TheDefaultsFileHoldsThePapersSettings) {
   EXPECT_DOUBLE_EQ(c.adam_eps, 1e-5);
   EXPECT_DOUBLE_EQ(c.actor_learning_rate, 0.005);
   EXPECT_DOUBLE_EQ(c.critic_learning_rate, 0.005);
+  EXPECT_EQ(c.learning_rate_schedule, PpoConfig::LearningRateSchedule::constant);
   EXPECT_EQ(c.actor_hidden, (std::vector<int>{128, 128, 128}));
   EXPECT_EQ(c.critic_hidden, (std::vector<int>{128, 128, 128}));
   EXPECT_TRUE(c.zero_init_last_actor_layer);
@@ -57,6 +58,7 @@ TEST(PpoConfig, RefusesUnknownKeysBadRangesAndConflicts) {
   expect_error("ppo: {adam_eps: 0}", "ppo.adam_eps");
   expect_error("ppo: {target_kl: -0.01}", "ppo.target_kl");
   expect_error("ppo: {zero_init_last_actor_layer: maybe}", "true or false");
+  expect_error("ppo: {learning_rate_schedule: cosine}", "ppo.learning_rate_schedule");
 }
 
 TEST(PpoConfig, YamlTextReadsBackToTheSameConfig) {
@@ -77,6 +79,25 @@ TEST(PpoConfig, YamlTextReadsBackToTheSameConfig) {
   EXPECT_EQ(r.seed, c.seed);
   EXPECT_DOUBLE_EQ(r.target_kl, c.target_kl);
   EXPECT_FALSE(r.zero_init_last_actor_layer);
+  // The default schedule is left out of the text; a linear one reads back.
+  EXPECT_EQ(to_yaml(c).find("learning_rate_schedule"), std::string::npos);
+  c.learning_rate_schedule = PpoConfig::LearningRateSchedule::linear;
+  const PpoConfig linear = read_ppo_config(config::load_text(to_yaml(c), "t").section("ppo"));
+  EXPECT_EQ(linear.learning_rate_schedule, PpoConfig::LearningRateSchedule::linear);
+}
+
+TEST(PpoConfig, ALinearScheduleFallsWithTheIterationsLeft) {
+  PpoConfig c;
+  c.actor_learning_rate = 0.004;
+  c.critic_learning_rate = 0.002;
+  const LearningRates first = learning_rates_at(c, 0, 400);
+  EXPECT_DOUBLE_EQ(learning_rates_at(c, 399, 400).actor, 0.004);  // constant: the same throughout
+  c.learning_rate_schedule = PpoConfig::LearningRateSchedule::linear;
+  EXPECT_DOUBLE_EQ(first.actor, 0.004);
+  EXPECT_DOUBLE_EQ(learning_rates_at(c, 0, 400).critic, 0.002);
+  EXPECT_DOUBLE_EQ(learning_rates_at(c, 100, 400).actor, 0.003);
+  EXPECT_NEAR(learning_rates_at(c, 399, 400).critic, 0.002 / 400, 1e-15);
+  EXPECT_DOUBLE_EQ(learning_rates_at(c, 500, 400).actor, 0.0);  // a run continued past its end
 }
 
 }  // namespace
