@@ -1,11 +1,29 @@
 #include "training/training_config.hpp"
 
+#include <utility>
+
 #include "common/files.hpp"
 #include "common/rng.hpp"
 #include "config/yaml_section.hpp"
 #include "service/service_config.hpp"
 
 namespace eco::training {
+
+namespace {
+
+// The shared `ppo:` section with the run's own keys in place of the file's; a run that sizes
+// its minibatches one way drops the file's other way.
+config::Section over(const config::Section& shared, const config::Section& own) {
+  YAML::Node merged = YAML::Clone(shared.node());
+  for (const auto& entry : own.node()) merged[entry.first.Scalar()] = entry.second;
+  for (const auto& [mine, other] : {std::pair{"minibatch_count", "minibatch_size"},
+                                    std::pair{"minibatch_size", "minibatch_count"}}) {
+    if (own.has(mine) && !own.has(other)) merged.remove(other);
+  }
+  return config::Section(merged, shared.file() + " with the ppo: keys of " + own.file(), "ppo");
+}
+
+}  // namespace
 
 TrainingConfig load_training_config(const std::filesystem::path& file) {
   const config::Section root = config::load_file(file);
@@ -46,14 +64,16 @@ TrainingConfig load_training_config(const std::filesystem::path& file) {
                       : rl::RewardSpan::stop_line;
   reward.reject_unknown_keys();
 
-  // PPO hyperparameters inline, or shared by several runs in a file of their own.
-  if (root.has("ppo") == root.has("ppo_file")) {
-    throw root.error("ppo", "give either a ppo: section or a ppo_file:, exactly one");
+  // PPO hyperparameters inline, or shared by several runs in a file of their own; with both,
+  // the run's `ppo:` keys replace the file's (one run's change on shared settings).
+  if (!root.has("ppo") && !root.has("ppo_file")) {
+    throw root.error("ppo", "give a ppo: section, a ppo_file:, or both");
   }
-  const config::Section ppo =
-      root.has("ppo")
-          ? root.section("ppo")
-          : config::load_file(service::config_relative(root, root.text("ppo_file"))).section("ppo");
+  config::Section ppo =
+      root.has("ppo_file")
+          ? config::load_file(service::config_relative(root, root.text("ppo_file"))).section("ppo")
+          : root.section("ppo");
+  if (root.has("ppo_file") && root.has("ppo")) ppo = over(ppo, root.section("ppo"));
   if (ppo.has("seed")) throw ppo.error("seed", "the run's seed is the top-level seed: key");
   c.ppo = learn::read_ppo_config(ppo);
   c.ppo.seed = derive_seed(c.seed, "ppo");

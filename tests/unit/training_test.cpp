@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/files.hpp"
+#include "config/yaml_section.hpp"
 #include "rl/observation.hpp"
 #include "training/learner.hpp"
 #include "training/task_plan.hpp"
@@ -51,6 +53,49 @@ TEST(Checkpoint, ResumesOnlyOnTheNominalControllerItWasTrainedOn) {
         << e.what();
   }
   std::filesystem::remove_all(dir);
+}
+
+// mrtl-p20.yaml with its paths absolute and `ppo_file:` followed by `ppo_lines`, written where
+// the test can load it.
+std::filesystem::path run_config(const std::string& name, const std::string& ppo_lines) {
+  const std::filesystem::path source(ECO_SOURCE_DIR "/configs/training");
+  std::string text = read_text_file(source / "mrtl-p20.yaml");
+  const auto absolute = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  absolute("evaluation: ../eval/default.yaml",
+           "evaluation: " ECO_SOURCE_DIR "/configs/eval/default.yaml");
+  absolute("profiles: ../dds/", "profiles: " ECO_SOURCE_DIR "/configs/dds/");
+  absolute("ppo_file: ppo-paper.yaml",
+           "ppo_file: " ECO_SOURCE_DIR "/configs/training/ppo-paper.yaml\n" + ppo_lines);
+  const auto file = std::filesystem::temp_directory_path() / name;
+  write_file_atomically(file, text);
+  return file;
+}
+
+TEST(TrainingConfig, ARunsOwnPpoKeysReplaceThoseOfItsPpoFile) {
+  const auto file = run_config("eco_training_test_over.yaml",
+                               "ppo:\n  learning_rate_schedule: linear\n  minibatch_count: 8\n");
+  const auto c = training::load_training_config(file);
+  EXPECT_EQ(c.ppo.learning_rate_schedule, learn::PpoConfig::LearningRateSchedule::linear);
+  EXPECT_EQ(c.ppo.minibatch_count, 8);  // the file's minibatch_size: 4096 gives way
+  EXPECT_EQ(c.ppo.minibatch_size, 0);
+  EXPECT_DOUBLE_EQ(c.ppo.actor_learning_rate, 0.005);  // the file's
+  EXPECT_EQ(c.ppo.critic_warmup_iterations, 30);
+  std::filesystem::remove(file);
+
+  const auto bad = run_config("eco_training_test_bad_over.yaml", "ppo:\n  gamma: 2\n");
+  try {
+    training::load_training_config(bad);
+    FAIL() << "accepted gamma 2";
+  } catch (const config::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("ppo.gamma"), std::string::npos) << what;
+    EXPECT_NE(what.find("eco_training_test_bad_over.yaml"), std::string::npos) << what;
+  }
+  std::filesystem::remove(bad);
 }
 
 TEST(TaskPlan, DrawsOnlyTrainingScenariosOfItsPenetrationDeterministically) {
