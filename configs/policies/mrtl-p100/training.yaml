@@ -19,6 +19,8 @@ reward:                            # r = speed · v + co2_g · e, e in g/s (the 
   scale: 0.01                      # the learner sees r × scale
   credit: ego                      # its own r (docs/findings.md: ego beat the lane mean at 100 %); lane: its lane's mean
 ppo_file: ppo-paper.yaml
+ppo:                               # keys replacing the file's
+  learning_rate_schedule: linear   # docs/findings.md: without it, worse the longer it trained
 workers:
   local: 2                         # rollout worker processes started by the trainer
   timeout_s: 20                    # silent this long: presumed dead, its task reassigned
