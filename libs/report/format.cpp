@@ -9,6 +9,12 @@ namespace eco::report {
 
 std::string csv_number(double x) { return std::isfinite(x) ? csv::format_number(x) : "nan"; }
 
+std::vector<std::string> change_csv_cells(const ChangeStats& s) {
+  return {std::to_string(s.n),     csv_number(s.mean_pct),   csv_number(s.mean_lo),
+          csv_number(s.mean_hi),   csv_number(s.pooled_pct), csv_number(s.pooled_lo),
+          csv_number(s.pooled_hi), csv_number(s.median_pct), csv_number(s.share_improved)};
+}
+
 std::string fixed(double x, int digits) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", digits, x);

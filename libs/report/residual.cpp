@@ -61,17 +61,11 @@ std::string residual_markdown(const std::vector<ResidualRow>& rows) {
 }
 
 std::string residual_csv(const std::vector<ResidualRow>& rows) {
-  std::string out =
-      "set,penetration,metric,n,mean_pct,mean_lo,mean_hi,pooled_pct,pooled_lo,pooled_hi,"
-      "median_pct,share_improved\n";
+  std::string out = std::string("set,penetration,metric,") + kChangeCsvColumns + "\n";
   for (const auto& r : rows) {
-    const ChangeStats& s = r.stats;
-    out +=
-        csv::join_row({r.set, csv_number(r.penetration), info(r.metric).name, std::to_string(s.n),
-                       csv_number(s.mean_pct), csv_number(s.mean_lo), csv_number(s.mean_hi),
-                       csv_number(s.pooled_pct), csv_number(s.pooled_lo), csv_number(s.pooled_hi),
-                       csv_number(s.median_pct), csv_number(s.share_improved)}) +
-        "\n";
+    std::vector<std::string> row = {r.set, csv_number(r.penetration), info(r.metric).name};
+    for (auto& cell : change_csv_cells(r.stats)) row.push_back(std::move(cell));
+    out += csv::join_row(row) + "\n";
   }
   return out;
 }

@@ -160,8 +160,8 @@ std::string table1_markdown(const Table1& t, bool details) {
 }
 
 std::string table1_csv_header() {
-  return "set,emission_model,method,penetration,metric,status,scenarios,mean_pct,mean_lo_pct,"
-         "mean_hi_pct,pooled_pct,pooled_lo_pct,pooled_hi_pct,median_pct,share_improved,paper_pct\n";
+  return std::string("set,emission_model,method,penetration,metric,status,") + kChangeCsvColumns +
+         ",paper_pct\n";
 }
 
 std::string table1_csv_rows(const Table1& t) {
@@ -175,14 +175,11 @@ std::string table1_csv_rows(const Table1& t) {
     }
   }
   for (const auto& c : t.cells) {
-    const auto& s = c.stats;
-    out +=
-        csv::join_row({t.set, t.emission_model, c.method, csv_number(c.penetration), c.metric, "ok",
-                       std::to_string(s.n), csv_number(s.mean_pct), csv_number(s.mean_lo),
-                       csv_number(s.mean_hi), csv_number(s.pooled_pct), csv_number(s.pooled_lo),
-                       csv_number(s.pooled_hi), csv_number(s.median_pct),
-                       csv_number(s.share_improved), c.paper_pct ? csv_number(*c.paper_pct) : ""}) +
-        "\n";
+    std::vector<std::string> row = {
+        t.set, t.emission_model, c.method, csv_number(c.penetration), c.metric, "ok"};
+    for (auto& cell : change_csv_cells(c.stats)) row.push_back(std::move(cell));
+    row.push_back(c.paper_pct ? csv_number(*c.paper_pct) : "");
+    out += csv::join_row(row) + "\n";
   }
   return out;
 }
