@@ -6,9 +6,8 @@
 set -euo pipefail
 bin="$1"
 src="$2"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+# shellcheck source=scratch_lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/scratch_lib.sh"
 
 "$bin/services/scenarios/eco-scenarios" generate --suite "$src/configs/scenarios/paper-peer-drivers.yaml" \
   --out "$work/suite" --limit 2 --jobs 2 --quiet >/dev/null

@@ -8,9 +8,8 @@ bin="$1"
 src="$2"
 peer="$src/../shared/data/peer-scenarios/intersectionzoo-b21"
 [ -d "$peer" ] || { echo "SKIP: no peer scenario at $peer"; exit 77; }
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+# shellcheck source=scratch_lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/scratch_lib.sh"
 
 ECO_JOBS=2 "$src/deploy/peer_case.sh" "$bin" "$peer" "$work" >"$work/out.txt" 2>&1 ||
   { cat "$work/out.txt" >&2; fail "peer_case.sh exited non-zero"; }

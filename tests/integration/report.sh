@@ -4,9 +4,8 @@
 # PNG files, and a results file with missing columns is refused.
 set -euo pipefail
 bin="$1"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+# shellcheck source=scratch_lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/scratch_lib.sh"
 report="$bin/services/report/eco-report"
 res="$work/results"
 mkdir -p "$res/noise"

@@ -5,9 +5,8 @@
 set -euo pipefail
 bin="$1"
 src="$2"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+# shellcheck source=scratch_lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/scratch_lib.sh"
 eval_="$bin/services/eval/eco-eval"
 config="$src/tests/integration/data/short.yaml"
 
