@@ -1,5 +1,6 @@
 #include "rl/rollout.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -147,6 +148,56 @@ std::vector<double> RolloutCollector::step_rewards(const std::vector<std::string
   return rewards;
 }
 
+std::map<std::string, double> RolloutCollector::credit_on_lane(const std::string& lane) {
+  const auto& vehicle = sumo::api().vehicle;
+  std::vector<std::string> on_lane = sumo::api().lane.getLastStepVehicleIDs(lane);
+  // The group each vehicle's reward is pooled in: lane, one; platoon, from the front of the lane
+  // back, a new one at each AV, so that the humans ahead of the first AV are in none.
+  std::vector<int> group(on_lane.size(), 0);
+  if (weights_.credit == RewardCredit::platoon) {
+    std::vector<std::pair<double, std::string>> by_position;
+    for (const auto& id : on_lane) by_position.emplace_back(-vehicle.getLanePosition(id), id);
+    std::sort(by_position.begin(), by_position.end());
+    int g = -1;
+    for (std::size_t k = 0; k < by_position.size(); ++k) {
+      on_lane[k] = by_position[k].second;
+      if (vehicle.getTypeID(on_lane[k]) == av_type_) ++g;
+      group[k] = g;
+    }
+  }
+  const std::vector<double> r = step_rewards(on_lane, std::vector<double>(on_lane.size()));
+  std::map<int, std::pair<double, int>> pooled;  // group → sum of r, vehicles
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    if (group[k] < 0) continue;
+    pooled[group[k]].first += r[k];
+    ++pooled[group[k]].second;
+  }
+  std::map<std::string, double> credited;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    if (group[k] < 0) continue;
+    const auto& [sum, count] = pooled[group[k]];
+    credited.emplace(on_lane[k], sum / count);
+  }
+  return credited;
+}
+
+void RolloutCollector::share_rewards(const std::vector<std::string>& ids,
+                                     std::vector<double>& rewards) {
+  std::map<std::string, std::map<std::string, double>> by_lane;  // each lane's, computed once
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    std::string lane;
+    try {
+      lane = sumo::api().vehicle.getLaneID(ids[i]);
+    } catch (const libsumo::TraCIException&) {
+      continue;  // left the network: its own reward stands
+    }
+    auto it = by_lane.find(lane);
+    if (it == by_lane.end()) it = by_lane.emplace(lane, credit_on_lane(lane)).first;
+    const auto credited = it->second.find(ids[i]);
+    if (credited != it->second.end()) rewards[i] = credited->second;
+  }
+}
+
 void RolloutCollector::after_step() {
   fleet_.settle();
   std::vector<std::string> ids;
@@ -156,27 +207,7 @@ void RolloutCollector::after_step() {
     speeds.push_back(p.speed_before);
   }
   std::vector<double> rewards = step_rewards(ids, speeds);
-  if (weights_.credit == RewardCredit::lane) {
-    // Each lane's mean over every vehicle on it, computed once per lane.
-    std::map<std::string, double> lane_mean;
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-      std::string lane;
-      try {
-        lane = sumo::api().vehicle.getLaneID(ids[i]);
-      } catch (const libsumo::TraCIException&) {
-        continue;  // left the network: its own reward stands
-      }
-      auto it = lane_mean.find(lane);
-      if (it == lane_mean.end()) {
-        const std::vector<std::string> on_lane = sumo::api().lane.getLastStepVehicleIDs(lane);
-        const std::vector<double> r = step_rewards(on_lane, std::vector<double>(on_lane.size()));
-        double sum = 0.0;
-        for (const double x : r) sum += x;
-        it = lane_mean.emplace(lane, r.empty() ? rewards[i] : sum / r.size()).first;
-      }
-      rewards[i] = it->second;
-    }
-  }
+  if (weights_.credit != RewardCredit::ego) share_rewards(ids, rewards);
   for (std::size_t i = 0; i < ids.size(); ++i) {
     Open& o = open_.at(ids[i]);
     if (pending_[i].driver_model) {

@@ -27,8 +27,10 @@ namespace eco::rl {
 // Whose driving an AV's reward measures. ego: its own (the paper's r_i). lane: the mean of
 // r_j over every vehicle on its lane at that step, humans included (the "fleet reward" of the
 // authors' IntersectionZoo benchmark): an AV is charged for the stops and accelerations it causes
-// behind it, which the ego reward leaves out.
-enum class RewardCredit { ego, lane };
+// behind it, which the ego reward leaves out, and also for the driving ahead of it, which it does
+// not cause. platoon: the mean over the AV and the humans behind it on its lane up to the next
+// AV, the vehicles it leads; with every vehicle an AV it is the ego reward.
+enum class RewardCredit { ego, lane, platoon };
 
 // How far an AV's rewards reach. stop_line: until it passes its last signal, where its task ends.
 // trip: on to the network's exit, booked to its last decision, so that the acceleration back to
@@ -79,6 +81,10 @@ class RolloutCollector final : public sumo::AvController {
   void close(const std::string& vehicle_id, learn::SegmentEnd end,
              const Eigen::VectorXf& final_observation);
   std::size_t emission_group(const std::string& vehicle_id);
+  // Replaces the reward of each AV listed with the mean over its group (RewardCredit).
+  void share_rewards(const std::vector<std::string>& vehicle_ids, std::vector<double>& rewards);
+  // Each vehicle on the lane that is in a group → its group's mean r at this step.
+  std::map<std::string, double> credit_on_lane(const std::string& lane);
   // r_j of each vehicle listed, in order: speed and CO2 at the end of the step.
   std::vector<double> step_rewards(const std::vector<std::string>& vehicle_ids,
                                    const std::vector<double>& fallback_speed);

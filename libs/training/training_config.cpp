@@ -56,9 +56,10 @@ TrainingConfig load_training_config(const std::filesystem::path& file) {
   c.reward.stop_penalty = reward.number_or("stop_penalty", {0.0, 1000.0}, c.reward.stop_penalty);
   c.reward.stop_threshold_m_s =
       reward.number_or("stop_threshold_m_s", {0.01, 20.0}, c.reward.stop_threshold_m_s);
-  c.reward.credit = reward.choice_or("credit", {"ego", "lane"}, "ego") == "lane"
-                        ? rl::RewardCredit::lane
-                        : rl::RewardCredit::ego;
+  const std::string credit = reward.choice_or("credit", {"ego", "lane", "platoon"}, "ego");
+  c.reward.credit = credit == "lane"      ? rl::RewardCredit::lane
+                    : credit == "platoon" ? rl::RewardCredit::platoon
+                                          : rl::RewardCredit::ego;
   c.reward.span = reward.choice_or("span", {"stop_line", "trip"}, "stop_line") == "trip"
                       ? rl::RewardSpan::trip
                       : rl::RewardSpan::stop_line;

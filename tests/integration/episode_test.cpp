@@ -830,6 +830,66 @@ TEST(Rollout, TheTripSpanBooksTheRestOfTheTripIntoTheLastDecision) {
   fs::remove_all(cross.dir);
 }
 
+// The platoon credit pools an AV's reward with the humans behind it on its lane, never with
+// those ahead. Red light road, its light held green: AV v departs at 28 s, 100 m in, at the
+// limit; human h either ahead of it (22 s, 100 m in, at its own 8 m/s) or behind it (32 s, from
+// the start at 5 m/s, speeding up), so their rewards differ. The same episode booked with each
+// credit has the same decisions: with h ahead, the platoon credit gives v exactly its own reward
+// where the lane's mean does not; with h behind, the lane's mean (both are v's platoon), and
+// v's own reward in the 2 s before h enters.
+TEST(Rollout, ThePlatoonCreditPoolsAnAvWithTheHumansBehindIt) {
+  const rl::Actor actor = untrained_actor(rl::PolicyKind::mrtl);
+  auto emissions = fleet_emissions();
+  sumo::EpisodeRunner runner(simulation(), emissions);
+  auto road = red_light_road("rollout_platoon", "");
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  road.spec.av_type = "av";
+  road.spec.on_step = [] {
+    set_crossroads_signals('G', 'G');
+    return true;
+  };
+  for (const bool human_ahead : {true, false}) {
+    std::ofstream(road.dir / "road.rou.xml")
+        << "<routes><vType id=\"human\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\""
+        << (human_ahead ? " maxSpeed=\"8\"/>" : "/>")
+        << "<vType id=\"av\" carFollowModel=\"IDM\" length=\"5\" speedDev=\"0\"/>"
+        << (human_ahead ? "<vehicle id=\"h\" type=\"human\" depart=\"22\" departSpeed=\"8\" "
+                          "departPos=\"100\"><route edges=\"in out\"/></vehicle>"
+                        : "")
+        << "<vehicle id=\"v\" type=\"av\" depart=\"28\" departSpeed=\"10\" departPos=\"100\">"
+           "<route edges=\"in out\"/></vehicle>"
+        << (human_ahead ? ""
+                        : "<vehicle id=\"h\" type=\"human\" depart=\"32\" departSpeed=\"5\" "
+                          "departPos=\"base\"><route edges=\"in out\"/></vehicle>")
+        << "</routes>\n";
+    std::map<rl::RewardCredit, learn::RolloutBatch> booked;
+    for (const auto credit :
+         {rl::RewardCredit::ego, rl::RewardCredit::lane, rl::RewardCredit::platoon}) {
+      rl::RewardWeights weights;
+      weights.credit = credit;
+      rl::RolloutCollector collector(actor, weights, 0.99, "av", 0.5, emissions, 1);
+      runner.run(road.spec, &collector);
+      booked[credit] = collector.finish();
+    }
+    const auto& ego = booked[rl::RewardCredit::ego];
+    const auto& lane = booked[rl::RewardCredit::lane];
+    const auto& platoon = booked[rl::RewardCredit::platoon];
+    ASSERT_GT(ego.step_count(), 20u);
+    EXPECT_EQ(ego.actions, platoon.actions);
+    EXPECT_EQ(ego.actions, lane.actions);
+    if (human_ahead) {
+      EXPECT_EQ(platoon.rewards, ego.rewards);
+      EXPECT_NE(lane.rewards, ego.rewards);
+    } else {
+      // Both vehicles are v's platoon.
+      EXPECT_EQ(platoon.rewards, lane.rewards);
+      EXPECT_NE(platoon.rewards, ego.rewards);
+      for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(platoon.rewards[i], ego.rewards[i]) << i;
+    }
+  }
+  fs::remove_all(road.dir);
+}
+
 // The light turns yellow, then red, as v (10 m/s) comes within 15 m of the stop line: still room
 // to stop braking at 4.5 m/s² (11 m), so SUMO's drivers stop; its IDM does so at up to its
 // emergency deceleration (9 m/s²). An AV left to that IDM brakes no harder than the AVs plan to.

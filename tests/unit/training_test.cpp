@@ -98,6 +98,34 @@ TEST(TrainingConfig, ARunsOwnPpoKeysReplaceThoseOfItsPpoFile) {
   std::filesystem::remove(bad);
 }
 
+TEST(TrainingConfig, TheRewardCreditIsEgoLaneOrPlatoon) {
+  const auto file = run_config("eco_training_test_credit.yaml", "");
+  const std::string text = read_text_file(file);
+  const auto with_credit = [&](const std::string& credit) {
+    std::string changed = text;
+    const auto at = changed.find("credit: lane");
+    EXPECT_NE(at, std::string::npos);
+    changed.replace(at, 12, "credit: " + credit);
+    write_file_atomically(file, changed);
+    return file;
+  };
+  EXPECT_EQ(training::load_training_config(with_credit("platoon")).reward.credit,
+            rl::RewardCredit::platoon);
+  EXPECT_EQ(training::load_training_config(with_credit("lane")).reward.credit,
+            rl::RewardCredit::lane);
+  EXPECT_EQ(training::load_training_config(with_credit("ego")).reward.credit,
+            rl::RewardCredit::ego);
+  try {
+    training::load_training_config(with_credit("fleet"));
+    FAIL() << "accepted credit: fleet";
+  } catch (const config::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("reward.credit"), std::string::npos) << what;
+    EXPECT_NE(what.find("platoon"), std::string::npos) << what;
+  }
+  std::filesystem::remove(file);
+}
+
 TEST(TaskPlan, DrawsOnlyTrainingScenariosOfItsPenetrationDeterministically) {
   const training::TaskPlan plan(catalog(), 0.2, 42, 6);
   EXPECT_EQ(plan.scenario_count(), 16u);
