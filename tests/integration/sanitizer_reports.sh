@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Sourced by the tests that start services. sanitizer_reports DIR: fails (status 1), printing
 # them, where a log under DIR holds an ASan, LSan or UBSan report. In the sanitizer tree a service
 # that a sanitizer stops may have been running in the background, where no one reads its exit

@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Shared by dds_security.sh and dds_security_capture.sh (sourced): services_lib.sh plus the
 # keystore command and the secure simulator config. Expects bin, src and domain set.
 # shellcheck source=services_lib.sh

@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Shared by the tests that run the deployed services over loopback DDS (sourced): a work folder
 # cleaned up with every started process, the tiny suite, and starters for the SPaT and policy
 # services on the caller's domain; on exit, any sanitizer report in the services' logs fails the
