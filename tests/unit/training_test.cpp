@@ -10,6 +10,7 @@
 #include "common/files.hpp"
 #include "config/yaml_section.hpp"
 #include "rl/observation.hpp"
+#include "test_support.hpp"
 #include "training/learner.hpp"
 #include "training/task_plan.hpp"
 #include "training/training_config.hpp"
@@ -87,14 +88,10 @@ TEST(TrainingConfig, ARunsOwnPpoKeysReplaceThoseOfItsPpoFile) {
   std::filesystem::remove(file);
 
   const auto bad = run_config("eco_training_test_bad_over.yaml", "ppo:\n  gamma: 2\n");
-  try {
-    training::load_training_config(bad);
-    FAIL() << "accepted gamma 2";
-  } catch (const config::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("ppo.gamma"), std::string::npos) << what;
-    EXPECT_NE(what.find("eco_training_test_bad_over.yaml"), std::string::npos) << what;
-  }
+  const std::string what =
+      test::error_of<config::ConfigError>([&] { training::load_training_config(bad); });
+  EXPECT_NE(what.find("ppo.gamma"), std::string::npos) << what;
+  EXPECT_NE(what.find("eco_training_test_bad_over.yaml"), std::string::npos) << what;
   std::filesystem::remove(bad);
 }
 
@@ -115,14 +112,10 @@ TEST(TrainingConfig, TheRewardCreditIsEgoLaneOrPlatoon) {
             rl::RewardCredit::lane);
   EXPECT_EQ(training::load_training_config(with_credit("ego")).reward.credit,
             rl::RewardCredit::ego);
-  try {
-    training::load_training_config(with_credit("fleet"));
-    FAIL() << "accepted credit: fleet";
-  } catch (const config::ConfigError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("reward.credit"), std::string::npos) << what;
-    EXPECT_NE(what.find("platoon"), std::string::npos) << what;
-  }
+  const std::string what = test::error_of<config::ConfigError>(
+      [&] { training::load_training_config(with_credit("fleet")); });
+  EXPECT_NE(what.find("reward.credit"), std::string::npos) << what;
+  EXPECT_NE(what.find("platoon"), std::string::npos) << what;
   std::filesystem::remove(file);
 }
 
