@@ -154,29 +154,29 @@ std::map<std::string, double> RolloutCollector::credit_on_lane(const std::string
   // The group each vehicle's reward is pooled in: lane, one; platoon, from the front of the lane
   // back, a new one at each AV, so that the humans ahead of the first AV are in none.
   std::vector<int> group(on_lane.size(), 0);
+  int groups = on_lane.empty() ? 0 : 1;
   if (weights_.credit == RewardCredit::platoon) {
     std::vector<std::pair<double, std::string>> by_position;
     for (const auto& id : on_lane) by_position.emplace_back(-vehicle.getLanePosition(id), id);
     std::sort(by_position.begin(), by_position.end());
-    int g = -1;
+    groups = 0;
     for (std::size_t k = 0; k < by_position.size(); ++k) {
       on_lane[k] = by_position[k].second;
-      if (vehicle.getTypeID(on_lane[k]) == av_type_) ++g;
-      group[k] = g;
+      if (vehicle.getTypeID(on_lane[k]) == av_type_) ++groups;
+      group[k] = groups - 1;
     }
   }
   const std::vector<double> r = step_rewards(on_lane, std::vector<double>(on_lane.size()));
-  std::map<int, std::pair<double, int>> pooled;  // group → sum of r, vehicles
+  std::vector<double> sum(groups, 0.0);
+  std::vector<int> count(groups, 0);
   for (std::size_t k = 0; k < r.size(); ++k) {
     if (group[k] < 0) continue;
-    pooled[group[k]].first += r[k];
-    ++pooled[group[k]].second;
+    sum[group[k]] += r[k];
+    ++count[group[k]];
   }
   std::map<std::string, double> credited;
   for (std::size_t k = 0; k < r.size(); ++k) {
-    if (group[k] < 0) continue;
-    const auto& [sum, count] = pooled[group[k]];
-    credited.emplace(on_lane[k], sum / count);
+    if (group[k] >= 0) credited.emplace(on_lane[k], sum[group[k]] / count[group[k]]);
   }
   return credited;
 }
