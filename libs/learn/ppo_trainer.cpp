@@ -10,13 +10,6 @@
 namespace eco::learn {
 namespace {
 
-std::vector<int> with_ends(int in, const std::vector<int>& hidden, int out) {
-  std::vector<int> sizes = {in};
-  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-  sizes.push_back(out);
-  return sizes;
-}
-
 double explained_variance(std::span<const float> values, std::span<const float> returns) {
   const auto n = static_cast<double>(returns.size());
   if (n < 2) return 0.0;
@@ -45,18 +38,26 @@ void normalize(Eigen::RowVectorXf& x) {
 
 }  // namespace
 
+std::vector<int> network_layers(int inputs, const std::vector<int>& hidden, int outputs) {
+  std::vector<int> sizes = {inputs};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(outputs);
+  return sizes;
+}
+
 GaussianPolicy make_actor(const PpoConfig& c, int observation_size, int action_size) {
   MlpInit init;
   init.output_gain = 0.01f;  // small initial actions when the last layer is not zeroed
   init.zero_output_layer = c.zero_init_last_actor_layer;
-  return GaussianPolicy(with_ends(observation_size, c.actor_hidden, action_size), init,
+  return GaussianPolicy(network_layers(observation_size, c.actor_hidden, action_size), init,
                         derive_seed(c.seed, "actor"), static_cast<float>(c.initial_log_std));
 }
 
 Mlp make_critic(const PpoConfig& c, int observation_size) {
   MlpInit init;
   init.output_gain = 1.0f;
-  return Mlp(with_ends(observation_size, c.critic_hidden, 1), init, derive_seed(c.seed, "critic"));
+  return Mlp(network_layers(observation_size, c.critic_hidden, 1), init,
+             derive_seed(c.seed, "critic"));
 }
 
 PpoTrainer::PpoTrainer(const PpoConfig& config, int observation_size, int action_size)

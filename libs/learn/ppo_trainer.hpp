@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "common/rng.hpp"
 #include "learn/adam.hpp"
@@ -32,6 +33,9 @@ struct PpoStats {
   long minibatch_steps = 0;  // below epochs × minibatches where target_kl ended the update
   std::size_t sample_count = 0;
 };
+
+// {inputs, hidden..., outputs}: the layer sizes of a network of the config.
+std::vector<int> network_layers(int inputs, const std::vector<int>& hidden, int outputs);
 
 // Networks shaped by the config: actor {obs, actor_hidden..., actions}, critic
 // {obs, critic_hidden..., 1}, seeded from config.seed.

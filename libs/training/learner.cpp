@@ -57,12 +57,78 @@ void normalise(learn::RolloutBatch& batch, const learn::ObservationNormalizer& n
   }
 }
 
+learn::NormalizerSettings normalizer_settings(const TrainingConfig& config) {
+  return {config.ppo.observation_clip, 1e-8};
+}
+
+// `what` ("FILE: the checkpoint") begins the message.
+void check_nominal(const learn::PolicyBundle& saved, const TrainingConfig& config,
+                   const std::string& what) {
+  if (const std::string differs = control::nominal_differences(
+          saved.nominal, control::describe_nominal(config.evaluation.nominal));
+      !saved.nominal.empty() && !differs.empty()) {
+    throw std::runtime_error(what + " was trained on another nominal controller (" + differs + ")");
+  }
+}
+
+// The policy a run fine-tunes, checked against what the run trains: the same method (a residual
+// and a policy from scratch mean different actions), the networks of its ppo: section, and the
+// nominal controller the residual was learned on.
+std::optional<learn::PolicyBundle> initial_policy(const TrainingConfig& config) {
+  if (config.initial_policy.empty()) return std::nullopt;
+  const std::string name = "initial_policy " + config.initial_policy.string();
+  learn::PolicyBundle p = [&] {
+    try {
+      return learn::load_policy_file(config.initial_policy);
+    } catch (const learn::PolicyFileError& e) {
+      throw std::runtime_error("initial_policy: " + std::string(e.what()));
+    }
+  }();
+  if (p.kind != rl::to_string(config.kind)) {
+    throw std::runtime_error(name + ": a " + p.kind + " policy, the config trains " +
+                             std::string(rl::to_string(config.kind)));
+  }
+  const auto shape = [](const std::vector<int>& sizes) {
+    std::string s;
+    for (const int n : sizes) s += (s.empty() ? "" : "x") + std::to_string(n);
+    return s;
+  };
+  const std::vector<int> actor =
+      learn::network_layers(rl::kObservationSize, config.ppo.actor_hidden, 1);
+  if (p.actor.mean_net().layer_sizes() != actor) {
+    throw std::runtime_error(name + ": actor " + shape(p.actor.mean_net().layer_sizes()) +
+                             ", ppo.actor_hidden makes " + shape(actor));
+  }
+  const std::vector<int> critic =
+      learn::network_layers(rl::kObservationSize, config.ppo.critic_hidden, 1);
+  if (p.critic && p.critic->layer_sizes() != critic) {
+    throw std::runtime_error(name + ": critic " + shape(p.critic->layer_sizes()) +
+                             ", ppo.critic_hidden makes " + shape(critic));
+  }
+  if (p.normalizer.moments().count() > 0 && !config.ppo.normalize_observations) {
+    throw std::runtime_error(name +
+                             ": it normalises observations, and ppo.normalize_observations "
+                             "is false");
+  }
+  check_nominal(p, config, name);
+  return p;
+}
+
 }  // namespace
 
-Learner::Learner(const TrainingConfig& config)
+Learner::Learner(const TrainingConfig& config) : Learner(config, initial_policy(config)) {}
+
+Learner::Learner(const TrainingConfig& config, std::optional<learn::PolicyBundle> initial)
     : config_(config),
-      ppo_(config.ppo, rl::kObservationSize, 1),
-      normalizer_(rl::kObservationSize, {config.ppo.observation_clip, 1e-8}),
+      ppo_(initial ? learn::PpoTrainer(config.ppo, std::move(initial->actor),
+                                       initial->critic
+                                           ? std::move(*initial->critic)
+                                           : learn::make_critic(config.ppo, rl::kObservationSize))
+                   : learn::PpoTrainer(config.ppo, rl::kObservationSize, 1)),
+      normalizer_(initial ? learn::ObservationNormalizer(initial->normalizer.moments(),
+                                                         normalizer_settings(config))
+                          : learn::ObservationNormalizer(rl::kObservationSize,
+                                                         normalizer_settings(config))),
       reward_scaler_(config.ppo.gamma) {}
 
 learn::PolicyBundle Learner::policy(bool with_critic) const {
@@ -139,13 +205,7 @@ void Learner::load_checkpoint(const std::filesystem::path& dir) {
                              std::string(rl::to_string(config_.kind)));
   }
   if (!saved.critic) throw std::runtime_error(dir.string() + ": checkpoint without a critic");
-  if (const std::string differs = control::nominal_differences(
-          saved.nominal, control::describe_nominal(config_.evaluation.nominal));
-      !saved.nominal.empty() && !differs.empty()) {
-    throw std::runtime_error(dir.string() +
-                             ": the checkpoint was trained on another nominal controller (" +
-                             differs + ")");
-  }
+  check_nominal(saved, config_, dir.string() + ": the checkpoint");
   ppo_.restore(saved.actor, *saved.critic, read_text_file(dir / kOptimizerFile),
                saved.policy_version);
   const std::filesystem::path normalizer_file = dir / kNormalizerFile;

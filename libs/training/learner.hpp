@@ -4,6 +4,7 @@
 // one after v updates; tasks of iteration v are rolled out with it.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "learn/policy_file.hpp"
@@ -31,6 +32,8 @@ struct IterationReport {
 
 class Learner {
  public:
+  // Fresh networks, or those of config.initial_policy; throws std::runtime_error naming that
+  // file where it cannot start this run (another method, network shape or nominal controller).
   explicit Learner(const TrainingConfig& config);
 
   std::uint32_t version() const { return static_cast<std::uint32_t>(ppo_.iteration()); }
@@ -48,6 +51,8 @@ class Learner {
   void load_checkpoint(const std::filesystem::path& dir);
 
  private:
+  Learner(const TrainingConfig& config, std::optional<learn::PolicyBundle> initial);
+
   TrainingConfig config_;
   learn::PpoTrainer ppo_;
   learn::ObservationNormalizer normalizer_;

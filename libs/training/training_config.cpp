@@ -41,6 +41,9 @@ TrainingConfig load_training_config(const std::filesystem::path& file) {
   c.episodes_per_iteration = static_cast<int>(root.integer("episodes_per_iteration", {1, 1024}));
   c.checkpoint_every = static_cast<int>(root.integer_or("checkpoint_every", {1, 100000}, 10));
   c.snapshot_every = static_cast<int>(root.integer_or("snapshot_every", {0, 100000}, 0));
+  if (root.has("initial_policy")) {
+    c.initial_policy = service::config_relative(root, root.text("initial_policy"));
+  }
 
   const std::string evaluation = root.text("evaluation");
   c.evaluation = eval::load_eval_config(service::config_relative(root, evaluation));

@@ -31,6 +31,10 @@ struct TrainingConfig {
   // Every this many iterations the policy is also kept as snapshots/iter-NNNNNN.eco, for the
   // choice of the shipped one among them (deploy/select_policy.sh); 0: none.
   int snapshot_every = 0;
+  // A trained policy the run starts from (its actor, log-std, observation normaliser and, where
+  // the file has one, critic) instead of fresh networks: fine-tuning it on this run's scenarios.
+  // Empty: fresh networks seeded from `seed`.
+  std::filesystem::path initial_policy;
   eval::EvalConfig evaluation;  // with the training horizon applied
   rl::RewardWeights reward;
   // The learner's rewards are the paper's times this (a fixed scale keeps the critic's targets

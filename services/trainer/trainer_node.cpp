@@ -65,9 +65,14 @@ TrainerNode::TrainerNode(training::TrainingConfig config, TrainerOptions options
     learner_.load_checkpoint(dir);
     std::cout << "eco-trainer: resumed " << config_.run_id << " from " << dir.string()
               << " (version " << learner_.version() << ")" << std::endl;
-  } else if (options_.resume) {
+    return;
+  }
+  if (options_.resume) {
     std::cout << "eco-trainer: no checkpoint under " << options_.out_dir.string()
               << ", starting afresh" << std::endl;
+  }
+  if (!config_.initial_policy.empty()) {
+    std::cout << "eco-trainer: starting from " << config_.initial_policy.string() << std::endl;
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include "common/files.hpp"
 #include "config/yaml_section.hpp"
+#include "learn/policy_file.hpp"
 #include "rl/observation.hpp"
 #include "test_support.hpp"
 #include "training/learner.hpp"
@@ -93,6 +94,16 @@ TEST(TrainingConfig, ARunsOwnPpoKeysReplaceThoseOfItsPpoFile) {
   EXPECT_NE(what.find("ppo.gamma"), std::string::npos) << what;
   EXPECT_NE(what.find("eco_training_test_bad_over.yaml"), std::string::npos) << what;
   std::filesystem::remove(bad);
+}
+
+TEST(TrainingConfig, AnInitialPolicyIsFoundFromTheConfigsFolder) {
+  const auto file = run_config("eco_training_test_initial.yaml", "initial_policy: runs/a.eco\n");
+  EXPECT_EQ(training::load_training_config(file).initial_policy,
+            file.parent_path() / "runs" / "a.eco");
+  std::filesystem::remove(file);
+  const auto plain = run_config("eco_training_test_no_initial.yaml", "");
+  EXPECT_TRUE(training::load_training_config(plain).initial_policy.empty());
+  std::filesystem::remove(plain);
 }
 
 TEST(TrainingConfig, TheRewardCreditIsEgoLaneOrPlatoon) {
@@ -184,6 +195,53 @@ TEST(Learner, ALinearLearningRateScheduleSlowsTheLaterUpdates) {
   constant.update(batch, 0.0);
   linear.update(batch, 0.0);
   EXPECT_NE(params(constant), params(linear));
+}
+
+TEST(Learner, StartsFromItsInitialPolicyAndRefusesOneThatDoesNotFitTheRun) {
+  const std::filesystem::path shipped(ECO_SOURCE_DIR "/configs/policies/mrtl-p100/policy.eco");
+  auto config = training::load_training_config(std::filesystem::path(ECO_SOURCE_DIR) /
+                                               "configs/training/mrtl-p20.yaml");
+  const learn::PolicyBundle fresh = training::Learner(config).policy();
+  config.initial_policy = shipped;
+  const learn::PolicyBundle file = learn::load_policy_file(shipped);
+  const learn::PolicyBundle started = training::Learner(config).policy(true);
+  EXPECT_NE(fresh.actor.parameters(), file.actor.parameters());
+  EXPECT_EQ(started.actor.parameters(), file.actor.parameters());  // log-std included
+  EXPECT_EQ(started.normalizer.moments().count(), file.normalizer.moments().count());
+  EXPECT_EQ(started.normalizer.moments().mean(), file.normalizer.moments().mean());
+  EXPECT_EQ(started.policy_version, 0);     // this run's iterations count from it
+  EXPECT_TRUE(started.critic.has_value());  // a fresh one: the shipped file has none
+
+  const auto refusal = [](const training::TrainingConfig& c) {
+    return test::error_of<std::runtime_error>([&] { training::Learner{c}; });
+  };
+  auto mtl = config;
+  mtl.initial_policy = ECO_SOURCE_DIR "/configs/policies/mtl-p20/policy.eco";
+  EXPECT_NE(refusal(mtl).find("a mtl policy, the config trains mrtl"), std::string::npos)
+      << refusal(mtl);
+  auto narrow = config;
+  narrow.ppo.actor_hidden = {64, 64};
+  const std::string shape =
+      "ppo.actor_hidden makes " + std::to_string(rl::kObservationSize) + "x64x64x1";
+  EXPECT_NE(refusal(narrow).find(shape), std::string::npos) << refusal(narrow);
+  auto other_nominal = config;
+  other_nominal.evaluation.nominal.idm.time_headway_s = 0.8;
+  EXPECT_NE(refusal(other_nominal).find("another nominal controller (idm.tau_s: 0.6, here 0.8)"),
+            std::string::npos)
+      << refusal(other_nominal);
+  auto raw = config;
+  raw.ppo.normalize_observations = false;
+  EXPECT_NE(refusal(raw).find("ppo.normalize_observations"), std::string::npos) << refusal(raw);
+
+  const auto truncated = std::filesystem::temp_directory_path() / "eco_training_test_half.eco";
+  const std::string bytes = read_text_file(shipped);
+  write_file_atomically(truncated, bytes.substr(0, bytes.size() / 2));
+  auto broken = config;
+  broken.initial_policy = truncated;
+  const std::string what = refusal(broken);
+  EXPECT_EQ(what.rfind("initial_policy: ", 0), 0u) << what;
+  EXPECT_NE(what.find(truncated.string()), std::string::npos) << what;
+  std::filesystem::remove(truncated);
 }
 
 TEST(Wire, TransitionsSurviveChunkingInAnyOrder) {
