@@ -2,9 +2,10 @@
 # Chooses the policy a training run ships, among its snapshots (`snapshot_every` of the training
 # config) and its final policy: each is evaluated on every third approach of the catalog's
 # training split at the run's penetration, beside IDM on the same scenarios, and the one with the
-# lowest mean per-scenario change in CO2 per vehicle wins. Only training approaches are used, so
-# the test split stays unseen. Writes RUN_DIR/selection.csv (one row per candidate) and copies the
-# winner to RUN_DIR/selected.eco.
+# lowest mean per-scenario change in CO2 per vehicle wins (deploy/score_candidates.py, which also
+# gives each its standard error and its paired gap to the winner). Only training approaches are
+# used, so the test split stays unseen. Writes RUN_DIR/selection.csv (one row per candidate) and
+# copies the winner to RUN_DIR/selected.eco.
 #
 #   deploy/select_policy.sh BUILD_DIR RUN_DIR CATALOG METHOD PENETRATION [EVAL_CONFIG]
 #
@@ -73,28 +74,4 @@ for policy in "${candidates[@]}"; do
     --jobs "$jobs" --quiet --out "$work/$name.csv" >/dev/null
 done
 
-python3 - "$work" "$run_dir" "${candidates[@]}" <<'PY'
-import csv, os, shutil, statistics, sys
-work, run_dir, candidates = sys.argv[1], sys.argv[2], sys.argv[3:]
-def load(path):
-    return {(r["scenario_id"], r["seed"]): r for r in csv.DictReader(open(path))}
-idm = load(os.path.join(work, "idm.csv"))
-def change(rows, column):
-    keys = [k for k in rows if float(idm[k]["vehicles_counted"]) > 0 and float(rows[k]["vehicles_counted"]) > 0]
-    return statistics.fmean(100 * (float(rows[k][column]) / float(idm[k][column]) - 1) for k in keys)
-table = []
-for policy in candidates:
-    name = os.path.basename(policy)[: -len(".eco")]
-    rows = load(os.path.join(work, name + ".csv"))
-    table.append((change(rows, "co2_g_per_veh"), change(rows, "mean_speed_m_s"),
-                  change(rows, "throughput_veh"), name, policy))
-with open(os.path.join(run_dir, "selection.csv"), "w") as f:
-    f.write("candidate,co2_change_pct,speed_change_pct,throughput_change_pct,selected\n")
-    best = min(table, key=lambda t: t[0])
-    for co2, speed, thr, name, _ in table:
-        f.write(f"{name},{co2:.4f},{speed:.4f},{thr:.4f},{int(name == best[3])}\n")
-        print(f"select_policy: {name:12s} CO2 {co2:+.2f} %  speed {speed:+.2f} %  throughput {thr:+.2f} % vs IDM",
-              file=sys.stderr)
-shutil.copyfile(best[4], os.path.join(run_dir, "selected.eco"))
-print(f"select_policy: {best[3]} selected -> {os.path.join(run_dir, 'selected.eco')}", file=sys.stderr)
-PY
+"$root/deploy/score_candidates.py" "$work" "$run_dir" "${candidates[@]}"
