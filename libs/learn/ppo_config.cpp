@@ -64,6 +64,7 @@ PpoConfig read_ppo_config(const config::Section& s) {
   c.zero_init_last_actor_layer =
       s.boolean_or("zero_init_last_actor_layer", c.zero_init_last_actor_layer);
   c.initial_log_std = s.number_or("initial_log_std", {-10, 5}, c.initial_log_std);
+  c.learn_log_std = s.boolean_or("learn_log_std", c.learn_log_std);
   c.critic_warmup_iterations = static_cast<int>(
       s.integer_or("critic_warmup_iterations", {0, 1e6}, c.critic_warmup_iterations));
   c.normalize_observations = s.boolean_or("normalize_observations", c.normalize_observations);
@@ -120,8 +121,9 @@ std::string to_yaml(const PpoConfig& c) {
       << "  critic_hidden: " << yaml_list(c.critic_hidden) << "\n"
       << "  zero_init_last_actor_layer: " << (c.zero_init_last_actor_layer ? "true" : "false")
       << "\n"
-      << "  initial_log_std: " << c.initial_log_std << "\n"
-      << "  critic_warmup_iterations: " << c.critic_warmup_iterations << "\n"
+      << "  initial_log_std: " << c.initial_log_std << "\n";
+  if (!c.learn_log_std) out << "  learn_log_std: false\n";  // as learning_rate_schedule above
+  out << "  critic_warmup_iterations: " << c.critic_warmup_iterations << "\n"
       << "  normalize_observations: " << (c.normalize_observations ? "true" : "false") << "\n"
       << "  observation_clip: " << c.observation_clip << "\n"
       << "  scale_rewards: " << (c.scale_rewards ? "true" : "false") << "\n"

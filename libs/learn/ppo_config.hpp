@@ -43,6 +43,11 @@ struct PpoConfig {
   std::vector<int> critic_hidden = {128, 128, 128};
   bool zero_init_last_actor_layer = true;
   double initial_log_std = 0.0;
+  // false: the log-std stays where it starts (initial_log_std, or an initial policy's), so the
+  // policy gradient can raise the return only by moving the mean action, the one an evaluation
+  // drives; with it learned, most of a return's rise can be exploring less
+  // (docs/findings.md, *What a training return's rise is made of*).
+  bool learn_log_std = true;
   // The first iterations train only the critic, with the actor frozen, so the advantages the
   // actor first learns from come from a critic that already fits the nominal controller.
   int critic_warmup_iterations = 30;

@@ -198,6 +198,9 @@ PpoStats PpoTrainer::update(const RolloutBatch& batch) {
         stop = true;
         break;
       }
+      if (!config_.learn_log_std) {
+        grad_.segment(actor_.mean_net().parameter_count(), actor_.log_std().size()).setZero();
+      }
       grad_ *= config_.gradient_sign;
       stats.grad_norm += clip_grad_norm(grad_, config_.max_grad_norm);
       if (train_actor) {

@@ -84,6 +84,10 @@ TEST(PpoConfig, YamlTextReadsBackToTheSameConfig) {
   c.learning_rate_schedule = PpoConfig::LearningRateSchedule::linear;
   const PpoConfig linear = read_ppo_config(config::load_text(to_yaml(c), "t").section("ppo"));
   EXPECT_EQ(linear.learning_rate_schedule, PpoConfig::LearningRateSchedule::linear);
+  // So is a learned log-std; a fixed one reads back.
+  EXPECT_EQ(to_yaml(c).find("learn_log_std"), std::string::npos);
+  c.learn_log_std = false;
+  EXPECT_FALSE(read_ppo_config(config::load_text(to_yaml(c), "t").section("ppo")).learn_log_std);
 }
 
 TEST(PpoConfig, ALinearScheduleFallsWithTheIterationsLeft) {

@@ -199,6 +199,28 @@ TEST(PpoTrainer, WarmUpTrainsOnlyTheCriticAndStatsAreSane) {
   EXPECT_EQ(trainer.iteration(), 3);
 }
 
+// With learn_log_std false the exploration noise stays where it started and only the mean
+// learns; with it true (the default) the same updates move both.
+TEST(PpoTrainer, AFixedLogStdLeavesOnlyTheMeanToLearn) {
+  const auto run = [](bool learn_log_std) {
+    PpoConfig config = lqr_config();
+    config.critic_warmup_iterations = 0;
+    config.learn_log_std = learn_log_std;
+    PpoTrainer trainer(config, 1, 1);
+    Rng starts(3);
+    NormalSampler noise(4);
+    for (int i = 0; i < 3; ++i) trainer.update(collect(Lqr(), trainer.actor(), starts, noise, 8));
+    return trainer.actor();
+  };
+  const GaussianPolicy start = PpoTrainer(lqr_config(), 1, 1).actor();
+  const GaussianPolicy fixed = run(false);
+  EXPECT_EQ(fixed.log_std(), start.log_std());
+  EXPECT_NE(fixed.mean_net().parameters(), start.mean_net().parameters());
+  const GaussianPolicy learned = run(true);
+  EXPECT_NE(learned.log_std(), start.log_std());
+  EXPECT_NE(learned.mean_net().parameters(), start.mean_net().parameters());
+}
+
 // With target_kl set, an update ends at the first minibatch whose KL from the sampling policy
 // is beyond 1.5 × target_kl, without taking its step; with 0 it runs every epoch.
 TEST(PpoTrainer, TargetKlEndsAnUpdateOnceThePolicyMovedTooFar) {
