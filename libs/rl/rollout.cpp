@@ -10,7 +10,7 @@
 
 namespace eco::rl {
 double step_reward(const RewardWeights& w, double v, double co2) {
-  double r = w.speed * v + w.co2_g * co2;
+  double r = w.speed * v + w.co2_g * co2 - w.time_cost;
   if (v < w.stop_threshold_m_s)
     r -= w.stop_penalty * (w.stop_threshold_m_s - v) / w.stop_threshold_m_s;
   return r;

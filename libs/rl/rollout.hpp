@@ -45,11 +45,16 @@ struct RewardWeights {
   // stop penalty; 0 leaves the paper's reward).
   double stop_penalty = 0.0;
   double stop_threshold_m_s = 1.0;
+  // Per step: − time_cost, a cost per second the AV spends before the end of its span. An AV's
+  // rewards end at its stop line, so its speed rewards add up to the distance it drove there
+  // however fast it went: without this only discounting values its time, and that favours
+  // putting the cost of a trip off by driving slower (docs/findings.md). 0: the paper's reward.
+  double time_cost = 0.0;
   RewardCredit credit = RewardCredit::ego;
   RewardSpan span = RewardSpan::stop_line;
 };
 
-// r = speed · v + co2_g · e − the stop penalty.
+// r = speed · v + co2_g · e − the stop penalty − time_cost.
 double step_reward(const RewardWeights& weights, double speed_m_s, double co2_g_per_s);
 
 // Collects the AVs' decisions as steps of a learn::RolloutBatch. A step the driver model drives

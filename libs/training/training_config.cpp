@@ -59,6 +59,7 @@ TrainingConfig load_training_config(const std::filesystem::path& file) {
   c.reward.stop_penalty = reward.number_or("stop_penalty", {0.0, 1000.0}, c.reward.stop_penalty);
   c.reward.stop_threshold_m_s =
       reward.number_or("stop_threshold_m_s", {0.01, 20.0}, c.reward.stop_threshold_m_s);
+  c.reward.time_cost = reward.number_or("time_cost", {0.0, 1000.0}, c.reward.time_cost);
   const std::string credit = reward.choice_or("credit", {"ego", "lane", "platoon"}, "ego");
   c.reward.credit = credit == "lane"      ? rl::RewardCredit::lane
                     : credit == "platoon" ? rl::RewardCredit::platoon

@@ -12,6 +12,7 @@
 #include "learn/ppo_trainer.hpp"
 #include "rl/actor.hpp"
 #include "rl/observation.hpp"
+#include "rl/rollout.hpp"
 
 namespace eco {
 namespace {
@@ -32,6 +33,19 @@ float feature(const Eigen::VectorXf& obs, std::string_view name) {
     if (rl::kObservationFeatures[static_cast<std::size_t>(i)] == name) return obs(i);
   }
   throw std::out_of_range(std::string(name));
+}
+
+// The paper's v + w1·e, IntersectionZoo's stop penalty below the threshold, and the time cost.
+TEST(Reward, AddsSpeedEmissionStopPenaltyAndTimeCost) {
+  rl::RewardWeights w;
+  EXPECT_DOUBLE_EQ(rl::step_reward(w, 10.0, 2.0), 10.0 - 7.57 * 2.0);
+  w.stop_penalty = 4.0;
+  w.stop_threshold_m_s = 2.0;
+  EXPECT_DOUBLE_EQ(rl::step_reward(w, 10.0, 2.0), 10.0 - 7.57 * 2.0);  // above the threshold
+  EXPECT_DOUBLE_EQ(rl::step_reward(w, 0.5, 1.0), 0.5 - 7.57 - 4.0 * 0.75);
+  w.time_cost = 3.0;
+  EXPECT_DOUBLE_EQ(rl::step_reward(w, 10.0, 2.0), 10.0 - 7.57 * 2.0 - 3.0);
+  EXPECT_DOUBLE_EQ(rl::step_reward(w, 0.5, 1.0), 0.5 - 7.57 - 4.0 * 0.75 - 3.0);
 }
 
 TEST(Observation, ScalesFeaturesAndFlagsAbsentNeighbours) {

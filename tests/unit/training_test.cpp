@@ -130,6 +130,26 @@ TEST(TrainingConfig, TheRewardCreditIsEgoLaneOrPlatoon) {
   std::filesystem::remove(file);
 }
 
+TEST(TrainingConfig, TheTimeCostIsOffUnlessGivenAndNotNegative) {
+  const auto plain = run_config("eco_training_test_no_time.yaml", "");
+  EXPECT_EQ(training::load_training_config(plain).reward.time_cost, 0.0);
+  std::filesystem::remove(plain);
+  const auto with_cost = [](const std::string& value) {
+    const auto file = run_config("eco_training_test_time.yaml", "");
+    std::string text = read_text_file(file);
+    const auto at = text.find("  scale: 0.01");
+    EXPECT_NE(at, std::string::npos);
+    text.insert(at, "  time_cost: " + value + "\n");
+    write_file_atomically(file, text);
+    return file;
+  };
+  EXPECT_EQ(training::load_training_config(with_cost("13.9")).reward.time_cost, 13.9);
+  const std::string what =
+      test::error_of<config::ConfigError>([&] { training::load_training_config(with_cost("-1")); });
+  EXPECT_NE(what.find("reward.time_cost"), std::string::npos) << what;
+  std::filesystem::remove(std::filesystem::temp_directory_path() / "eco_training_test_time.yaml");
+}
+
 TEST(TaskPlan, DrawsOnlyTrainingScenariosOfItsPenetrationDeterministically) {
   const training::TaskPlan plan(catalog(), 0.2, 42, 6);
   EXPECT_EQ(plan.scenario_count(), 16u);
