@@ -35,6 +35,20 @@ std::filesystem::path snapshot_file(const std::filesystem::path& out, std::uint3
   return out / "snapshots" / (iteration_name(version) + ".eco");
 }
 
+std::filesystem::path latest_checkpoint_file(const std::filesystem::path& out) {
+  return out / "checkpoints" / "latest";
+}
+
+// A run that resumes takes its networks from its checkpoint, so the policy it first started from
+// is not read again (and need not exist any more).
+training::TrainingConfig starting_config(training::TrainingConfig config,
+                                         const TrainerOptions& options) {
+  if (options.resume && std::filesystem::exists(latest_checkpoint_file(options.out_dir))) {
+    config.initial_policy.clear();
+  }
+  return config;
+}
+
 std::vector<std::string> environment() {
   std::vector<std::string> env;
   for (char** e = environ; *e != nullptr; ++e) env.emplace_back(*e);
@@ -46,7 +60,7 @@ std::vector<std::string> environment() {
 TrainerNode::TrainerNode(training::TrainingConfig config, TrainerOptions options)
     : config_(std::move(config)),
       options_(std::move(options)),
-      learner_(config_),
+      learner_(starting_config(config_, options_)),
       plan_(scenario::read_catalog(options_.catalog), config_.penetration, config_.seed,
             config_.episodes_per_iteration),
       participant_([&] {
@@ -59,7 +73,7 @@ TrainerNode::TrainerNode(training::TrainingConfig config, TrainerOptions options
       chunks_(participant_, dds::topics::kRolloutChunk),
       status_(participant_, dds::topics::kWorkerStatus) {
   std::filesystem::create_directories(options_.out_dir);
-  const auto latest = options_.out_dir / "checkpoints" / "latest";
+  const auto latest = latest_checkpoint_file(options_.out_dir);
   if (options_.resume && std::filesystem::exists(latest)) {
     const auto dir = options_.out_dir / "checkpoints" / read_text_file(latest);
     learner_.load_checkpoint(dir);

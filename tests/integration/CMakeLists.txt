@@ -103,6 +103,5 @@ add_test(NAME peer_case COMMAND ${CMAKE_CURRENT_LIST_DIR}/peer_case.sh ${CMAKE_B
 set_tests_properties(peer_case PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77
                                           ENVIRONMENT "${services_environment}")
 
-add_test(NAME select_policy COMMAND ${CMAKE_CURRENT_LIST_DIR}/select_policy.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
-set_tests_properties(select_policy PROPERTIES LABELS integration TIMEOUT 300
-                                              ENVIRONMENT "${services_environment}")
+add_test(NAME score_candidates COMMAND ${CMAKE_CURRENT_LIST_DIR}/score_candidates.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(score_candidates PROPERTIES LABELS integration TIMEOUT 60)

@@ -6,7 +6,9 @@
 #      policy of the uninterrupted run (same seed);
 #   3. a rollout worker killed -9 mid-run is replaced, its task reassigned, and training still
 #      ends with the same policy (batches do not depend on which worker ran what);
-#   4. bad input (a malformed config, a catalog without training scenarios) is refused.
+#   4. bad input (a malformed config, a catalog without training scenarios) is refused;
+#   5. a run fine-tuning the policy of case 1 (`initial_policy:`), stopped and resumed after that
+#      file is gone, ends with the policy of the same run uninterrupted.
 set -euo pipefail
 build="$1"
 src="$2"
@@ -61,6 +63,8 @@ cat "$work/select.log"
   { cat "$work/a/selection.csv"; fail "expected one row per snapshot"; }
 [ "$(grep -c ',1$' "$work/a/selection.csv")" -eq 1 ] || fail "not exactly one candidate selected"
 chosen="$(grep ',1$' "$work/a/selection.csv" | cut -d, -f1)"
+lowest="$(tail -n +2 "$work/a/selection.csv" | sort -t, -k3,3g | head -1 | cut -d, -f1)"
+[ "$chosen" = "$lowest" ] || { cat "$work/a/selection.csv"; fail "$chosen selected, $lowest emits least"; }
 cmp "$work/a/selected.eco" "$work/a/snapshots/$chosen.eco" || fail "selected.eco is not $chosen"
 if "$src/deploy/select_policy.sh" "$build" "$work/a" "$work/suite/catalog.csv" mrtl 0.5 "$short" \
   2> "$work/select-bad.log"; then
@@ -138,4 +142,20 @@ grep -q "key 'method'" "$work/d.log" || { cat "$work/d.log"; fail "the error doe
 sed 's/^penetration: 0.2/penetration: 1.0/' "$work/tiny.yaml" > "$work/p100.yaml"
 if (run_with --config "$work/p100.yaml" --out "$work/e") > "$work/e.log" 2>&1; then fail "empty training split accepted"; fi
 grep -q 'no training scenario at penetration 1' "$work/e.log" || { cat "$work/e.log"; fail "unclear error"; }
+echo "== 5. fine-tuning case 1's policy, stopped, resumed without the file it started from"
+cp "$work/a/policy.eco" "$work/start.eco"
+sed -e 's/^run_id: tiny$/run_id: tiny-ft/' -e "s/^iterations: $iterations$/iterations: 4/" \
+  "$work/tiny.yaml" > "$work/ft.yaml"
+echo "initial_policy: start.eco" >> "$work/ft.yaml"   # beside the config
+(run_with --config "$work/ft.yaml" --out "$work/f") > "$work/f.log" 2>&1 || { cat "$work/f.log"; fail "fine-tuning failed"; }
+grep -q "starting from $work/start.eco" "$work/f.log" || { cat "$work/f.log"; fail "did not start from start.eco"; }
+# Iteration 0 (critic only) explores with the starting policy's noise: case 1's learned log-std,
+# not the config's initial one that case 1 began with.
+entropy_at_0() { sed -n 2p "$1/training_log.csv" | cut -d, -f10; }
+[ "$(entropy_at_0 "$work/f")" != "$(entropy_at_0 "$work/a")" ] ||
+  fail "iteration 0 of the fine-tuning run explored as fresh networks do"
+(run_with --config "$work/ft.yaml" --out "$work/g" --stop-after 2) > "$work/g1.log" 2>&1 || { cat "$work/g1.log"; fail "the first part failed"; }
+rm "$work/start.eco"
+(run_with --config "$work/ft.yaml" --out "$work/g" --resume) > "$work/g2.log" 2>&1 || { cat "$work/g2.log"; fail "resume without the initial policy failed"; }
+cmp "$work/f/policy.eco" "$work/g/policy.eco" || fail "the resumed fine-tuning differs from the uninterrupted one"
 echo "training: all checks passed"
