@@ -72,16 +72,15 @@ def main(argv):
         if not kept:
             fail(f"{path}: no scenario where both it and IDM counted a vehicle")
 
-        def change(column, rows=rows, kept=kept):
-            return {k: 100 * (rows[k][column] / idm[k][column] - 1) for k in kept}
-
-        co2 = change("co2_g_per_veh")
+        change = {column: {k: 100 * (rows[k][column] / idm[k][column] - 1) for k in kept}
+                  for column in COLUMNS[3:]}
+        co2 = change["co2_g_per_veh"]
         candidates.append({
             "name": name, "policy": policy, "co2": co2,
             "co2_mean": statistics.fmean(co2.values()),
             "co2_se": standard_error(list(co2.values())),
-            "speed": statistics.fmean(change("mean_speed_m_s").values()),
-            "throughput": statistics.fmean(change("throughput_veh").values()),
+            "speed": statistics.fmean(change["mean_speed_m_s"].values()),
+            "throughput": statistics.fmean(change["throughput_veh"].values()),
         })
     best = min(candidates, key=lambda c: c["co2_mean"])
     with open(os.path.join(run_dir, "selection.csv"), "w") as f:
