@@ -20,10 +20,16 @@ nominal:             # the GLOSA-style nominal controller (Algorithm 1 of the pa
   min_arrival_speed_m_s: 6.0  # a glide that would reach the stop line slower stops by IDM instead
   target_green: next # next: the signal's next green (one out of reach: IDM); reachable: the first
                      # green reachable at the current speed, from the signal's cycle
-  idm:               # the AVs' car following while they keep speed or glide (in IDM mode SUMO's
-                     # driver model, the humans' IDM, drives them): the humans' parameters but a
-                     # 0.6 s time headway, a cooperative-ACC gap, which the safety layer below
-                     # still bounds at a 1 s reaction (docs/findings.md, Where the CO2 goes)
+  idm_mode: driver_model  # who drives an AV in IDM mode: driver_model, SUMO's (the humans' IDM);
+                          # commanded_while_moving, the idm below (Algorithm 1's v_IDM) while the
+                          # AV moves at min_speed_m_s or more with no vehicle ahead on a
+                          # neighbouring lane within merge_watch_m, so that MRTL's residual acts
+                          # there too (docs/findings.md, Where the CO2 goes)
+  merge_watch_m: 50       # such a vehicle may have to merge in front: SUMO's driver model makes room
+  idm:               # the AVs' car following while they keep speed or glide, and in IDM mode as
+                     # idm_mode says: the humans' parameters but a 0.6 s time headway, a
+                     # cooperative-ACC gap, which the safety layer below still bounds at a 1 s
+                     # reaction (docs/findings.md, Where the CO2 goes)
     accel_m_s2: 2.6
     decel_m_s2: 4.5
     tau_s: 0.6

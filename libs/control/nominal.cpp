@@ -64,4 +64,16 @@ NominalAction nominal_action(const Perception& p, const NominalParams& params) {
   return act(NominalMode::glide, std::min(glide, idm_follow));
 }
 
+bool nominal_commands(const NominalAction& action, const Perception& p,
+                      const NominalParams& params) {
+  if (action.mode != NominalMode::idm) return true;
+  // A vehicle just ahead on a neighbouring lane may have to merge in front: SUMO's driver model
+  // makes room for it (a commanded AV does not), so it keeps the AV then.
+  const auto clear = [&](const std::optional<Neighbour>& n) {
+    return !n || n->gap_m > params.merge_watch_m;
+  };
+  return params.commands_moving_idm && p.signal && !p.needs_lane_change &&
+         p.speed_m_s >= params.min_speed_m_s && clear(p.left_leader) && clear(p.right_leader);
+}
+
 }  // namespace eco::control

@@ -43,6 +43,16 @@ struct NominalParams {
   // green it can still reach at its current speed, found from the signal's cycle (a later one when
   // T_I > T_E), so such a vehicle glides toward the green after the red instead.
   bool reachable_green = false;
+  // Who drives an AV in IDM mode. false: SUMO's driver model (the humans' IDM), which also opens
+  // gaps for vehicles that must change lanes into its lane. true: this library's IDM (`idm`
+  // above) commands it as the paper's Algorithm 1 does (v_target = v_IDM), so that MRTL's
+  // residual also acts on the approach to a red it cannot glide to, but only while it moves at
+  // min_speed_m_s or faster with no vehicle ahead on a neighbouring lane within merge_watch_m:
+  // a queued AV, or one that a neighbour may have to merge in front of, stays with the driver
+  // model, which makes room (docs/findings.md: commanding it there cost up to a fifth of the
+  // throughput on multi-lane approaches).
+  bool commands_moving_idm = false;
+  double merge_watch_m = 50.0;
   // The safety layer every AV command passes through (`safety.safe_following` of the config).
   SafeFollowing safe_following;
 };
@@ -56,6 +66,13 @@ struct NominalAction {
 };
 
 NominalAction nominal_action(const Perception& p, const NominalParams& params);
+
+// Whether the nominal controller commands this action or leaves the AV to its driver model for
+// the step: it commands where it keeps speed or glides, and in IDM mode only with
+// commands_moving_idm, toward a signal, while the AV moves, needs no lane change and has no
+// vehicle ahead on a neighbouring lane within merge_watch_m.
+bool nominal_commands(const NominalAction& action, const Perception& p,
+                      const NominalParams& params);
 
 // Acceleration bounds every controller's output passes through: finite, inside the limits, and
 // no speed below zero at the next step.

@@ -16,6 +16,9 @@ NominalParams read_nominal_params(const config::Section& nominal, double step_s)
       nominal.number_or("min_arrival_speed_m_s", {0, 30}, n.min_arrival_speed_m_s);
   n.reachable_green =
       nominal.choice_or("target_green", {"next", "reachable"}, "next") == "reachable";
+  n.commands_moving_idm = nominal.choice_or("idm_mode", {"driver_model", "commanded_while_moving"},
+                                            "driver_model") == "commanded_while_moving";
+  n.merge_watch_m = nominal.number_or("merge_watch_m", {0, 1000}, n.merge_watch_m);
   const config::Section idm = nominal.section_or_empty("idm");
   n.idm.max_accel_m_s2 = idm.number_or("accel_m_s2", {0.1, 10}, n.idm.max_accel_m_s2);
   n.idm.comfort_decel_m_s2 = idm.number_or("decel_m_s2", {0.1, 15}, n.idm.comfort_decel_m_s2);
@@ -60,6 +63,12 @@ std::string describe_nominal(const NominalParams& n) {
   line(out, "min_speed_m_s", n.min_speed_m_s);
   line(out, "min_arrival_speed_m_s", n.min_arrival_speed_m_s);
   out += std::string("target_green=") + (n.reachable_green ? "reachable" : "next") + "\n";
+  // Written only when it is not the default, so that policies trained before the key existed
+  // still match the nominal controller they were trained on.
+  if (n.commands_moving_idm) {
+    out += "idm_mode=commanded_while_moving\n";
+    line(out, "merge_watch_m", n.merge_watch_m);
+  }
   line(out, "idm.accel_m_s2", n.idm.max_accel_m_s2);
   line(out, "idm.decel_m_s2", n.idm.comfort_decel_m_s2);
   line(out, "idm.tau_s", n.idm.time_headway_s);

@@ -41,7 +41,7 @@ class NominalPolicy final : public Policy {
   std::string name() const override { return "nominal"; }
   std::optional<Decision> decide(const Perception& p) override {
     const NominalAction action = nominal_action(p, params_);
-    if (action.mode == NominalMode::idm) return std::nullopt;  // v_target = v_IDM
+    if (!nominal_commands(action, p, params_)) return std::nullopt;  // v_target = v_IDM
     return Decision{action.accel_m_s2, action.accel_m_s2, 0.0};
   }
   const NominalParams& params() const { return params_; }

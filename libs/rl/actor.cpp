@@ -16,9 +16,11 @@ PolicyKind parse_policy_kind(std::string_view text) {
 std::string_view to_string(PolicyKind kind) { return kind == PolicyKind::mrtl ? "mrtl" : "mtl"; }
 
 Driver who_drives(PolicyKind kind, const control::Perception& p,
-                  const control::NominalAction& nominal) {
+                  const control::NominalAction& nominal, const control::NominalParams& params) {
   if (!p.signal || p.needs_lane_change) return Driver::paused;
-  if (kind == PolicyKind::mrtl && nominal.mode == control::NominalMode::idm) return Driver::model;
+  if (kind == PolicyKind::mrtl && !control::nominal_commands(nominal, p, params)) {
+    return Driver::model;
+  }
   return Driver::learner;
 }
 
@@ -78,7 +80,9 @@ LearnedPolicy::LearnedPolicy(Actor actor, std::uint32_t version)
 
 std::optional<control::Decision> LearnedPolicy::decide(const control::Perception& p) {
   const Observed o = observe(p, actor_.nominal_params());
-  if (who_drives(actor_.kind(), p, o.nominal) != Driver::learner) return std::nullopt;
+  if (who_drives(actor_.kind(), p, o.nominal, actor_.nominal_params()) != Driver::learner) {
+    return std::nullopt;
+  }
   actor_.normalize(o.raw, input_);
   const float out = actor_.policy().mean(input_, workspace_)(0);
   return compose(actor_.kind(), o.nominal, out, p.speed_m_s, actor_.nominal_params());

@@ -8,14 +8,15 @@
 // with f_θ in m/s².
 // Who drives an AV at a step. Without a signal ahead or while a lane change is due its own driver
 // model does, for both learners (control pauses). MRTL also leaves the vehicle to its driver
-// model wherever the nominal controller does (its IDM mode: queued, or the green out of reach):
-// the paper's v_target = v_IDM is then SUMO's own IDM, which no command reproduces — commanding
-// our IDM there instead (through the AVs' safety layer, zero residual) measured +7.7 % CO2 and
-// −47 % throughput against IDM on 60 training approaches at 100 % (the nominal: −0.1 %, −0.9 %),
-// the loss on approaches with two or three lanes (throughput −38 % to −87 %; one lane: −4 % to
-// +0.4 %), where commanded AVs do not open the gap a lane-changer waits for (seen over TraCI: a
-// vehicle bound for the left-turn lane stood 250 s at its lane's end, holding up the lane). So
-// an untrained MRTL policy is exactly the nominal one, and the residual acts where the nominal
+// model wherever the nominal controller does (control::nominal_commands: by default its whole
+// IDM mode, queued or the green out of reach): the paper's v_target = v_IDM is then SUMO's own
+// IDM, which no command reproduces — commanding our IDM there instead, queued AVs included
+// (through the AVs' safety layer, zero residual), measured +7.7 % CO2 and −47 % throughput
+// against IDM on 60 training approaches at 100 % (the nominal: −0.1 %, −0.9 %), the loss on
+// approaches with two or three lanes (throughput −38 % to −87 %; one lane: −4 % to +0.4 %),
+// where commanded AVs do not open the gap a lane-changer waits for (seen over TraCI: a vehicle
+// bound for the left-turn lane stood 250 s at its lane's end, holding up the lane). So an
+// untrained MRTL policy is exactly the nominal one, and the residual acts where the nominal
 // commands.
 #include <Eigen/Core>
 #include <optional>
@@ -40,7 +41,7 @@ enum class Driver {
   learner  // the policy commands
 };
 Driver who_drives(PolicyKind kind, const control::Perception& perception,
-                  const control::NominalAction& nominal);
+                  const control::NominalAction& nominal, const control::NominalParams& params);
 
 // The raw (unnormalised) observation and the nominal action it was built with.
 struct Observed {

@@ -85,7 +85,7 @@ void RolloutCollector::before_step(double /*time_s*/) {
   for (const auto& id : ids) {
     const control::Perception p = sumo::perceive_with_spat(id, spat, now);
     const Observed o = observe(p, actor_.nominal_params());
-    Driver driver = who_drives(actor_.kind(), p, o.nominal);
+    Driver driver = who_drives(actor_.kind(), p, o.nominal, actor_.nominal_params());
     // An action the fleet does not apply (SUMO's driver model drives at a permissive green) has
     // no consequence to learn from: the step is the driver model's, as in MRTL's IDM mode.
     if (driver == Driver::learner && fleet_.ignores_commands(id)) driver = Driver::model;

@@ -260,6 +260,50 @@ TEST(Nominal, TargetsTheFirstReachableGreenWhenAsked) {
   EXPECT_THROW(read("later"), std::exception);
 }
 
+TEST(Nominal, CommandsItsIdmModeOnlyWhileMovingWhenAsked) {
+  // 100 m at 10 m/s toward a red that turns green in 30 s: a glide would arrive at
+  // 2·100 / 30 − 10 < 0, so the nominal stops by IDM.
+  const control::Perception moving = approaching(10, 100, red_for(30));
+  control::NominalParams params;
+  ASSERT_EQ(control::nominal_action(moving, params).mode, control::NominalMode::idm);
+  EXPECT_FALSE(control::NominalPolicy(params).acceleration(moving).has_value());
+  params.commands_moving_idm = true;
+  const auto command = control::NominalPolicy(params).acceleration(moving);
+  ASSERT_TRUE(command.has_value());
+  EXPECT_DOUBLE_EQ(*command, control::nominal_action(moving, params).accel_m_s2);
+  // Queued, due a lane change, or with no signal ahead, the driver model keeps the AV.
+  control::Perception queued = approaching(0.2, 10, red_for(30));
+  control::Perception changing = moving;
+  changing.needs_lane_change = true;
+  control::Perception blind = moving;
+  blind.signal.reset();
+  // A vehicle ahead on a neighbouring lane within merge_watch_m may merge in front of it.
+  control::Perception beside = moving;
+  beside.left_leader = control::Neighbour{params.merge_watch_m - 1.0, 9.0};
+  control::Perception further = moving;
+  further.right_leader = control::Neighbour{params.merge_watch_m + 1.0, 9.0};
+  EXPECT_TRUE(control::NominalPolicy(params).acceleration(further).has_value());
+  for (const auto& p : {queued, changing, blind, beside}) {
+    EXPECT_FALSE(control::NominalPolicy(params).acceleration(p).has_value());
+  }
+  // Read from the config's `idm_mode` and `merge_watch_m`, and recorded only when the mode is
+  // not the default, so that policies trained before these keys still match.
+  const auto read = [](const std::string& text) {
+    return control::read_nominal_params(config::load_text(text, "nominal.yaml"), 0.5);
+  };
+  const auto commanded = read("idm_mode: commanded_while_moving\nmerge_watch_m: 30\n");
+  EXPECT_TRUE(commanded.commands_moving_idm);
+  EXPECT_DOUBLE_EQ(commanded.merge_watch_m, 30.0);
+  EXPECT_FALSE(read("idm_mode: driver_model\n").commands_moving_idm);
+  EXPECT_THROW(read("idm_mode: commanded\n"), std::exception);
+  EXPECT_THROW(read("merge_watch_m: -1\n"), std::exception);
+  EXPECT_EQ(control::describe_nominal(read("idm_mode: driver_model\n")),
+            control::describe_nominal({}));
+  EXPECT_EQ(control::nominal_differences(control::describe_nominal({}),
+                                         control::describe_nominal(commanded)),
+            "idm_mode: (none), here commanded_while_moving; merge_watch_m: (none), here 30");
+}
+
 TEST(Nominal, NeverClosesInFasterThanIdm) {
   control::Perception p = approaching(10, 160, red_for(20));  // gliding
   p.leader = control::Neighbour{6.0, 0.0};                    // stopped car 6 m ahead

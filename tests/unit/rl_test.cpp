@@ -89,7 +89,8 @@ TEST(Observation, StaysFiniteForInfiniteTimesAndMissingSpat) {
   p.signal.reset();
   const auto blind = rl::observe(p, control::NominalParams{});
   EXPECT_FLOAT_EQ(feature(blind.raw, "signal_unknown"), 1.0F);
-  EXPECT_EQ(rl::who_drives(rl::PolicyKind::mtl, p, blind.nominal), rl::Driver::paused);
+  EXPECT_EQ(rl::who_drives(rl::PolicyKind::mtl, p, blind.nominal, control::NominalParams{}),
+            rl::Driver::paused);
 }
 
 TEST(Actor, MrtlAddsTheResidualToTheNominalWithinTheLimits) {
@@ -146,10 +147,22 @@ TEST(Actor, UntrainedMrtlDrivesExactlyAsTheNominalAndMtlDoesNot) {
   const auto queued = approaching(0.2, 30.0);
   ASSERT_EQ(control::nominal_action(queued, params).mode, control::NominalMode::idm);
   EXPECT_FALSE(mrtl.decide(queued).has_value());
-  EXPECT_EQ(rl::who_drives(rl::PolicyKind::mrtl, queued, control::nominal_action(queued, params)),
+  const auto queued_nominal = control::nominal_action(queued, params);
+  EXPECT_EQ(rl::who_drives(rl::PolicyKind::mrtl, queued, queued_nominal, params),
             rl::Driver::model);
-  EXPECT_EQ(rl::who_drives(rl::PolicyKind::mtl, queued, control::nominal_action(queued, params)),
+  EXPECT_EQ(rl::who_drives(rl::PolicyKind::mtl, queued, queued_nominal, params),
             rl::Driver::learner);
+  // With the nominal commanding its IDM mode while the AV moves, the residual acts there too.
+  const auto out_of_reach = approaching(8.0, 20.0);
+  ASSERT_EQ(control::nominal_action(out_of_reach, params).mode, control::NominalMode::idm);
+  EXPECT_FALSE(mrtl.decide(out_of_reach).has_value());
+  control::NominalParams moving = params;
+  moving.commands_moving_idm = true;
+  EXPECT_EQ(rl::who_drives(rl::PolicyKind::mrtl, out_of_reach,
+                           control::nominal_action(out_of_reach, moving), moving),
+            rl::Driver::learner);
+  EXPECT_EQ(rl::who_drives(rl::PolicyKind::mrtl, queued, queued_nominal, moving),
+            rl::Driver::model);
 
   ppo.zero_init_last_actor_layer = false;
   rl::LearnedPolicy mtl(
