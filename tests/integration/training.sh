@@ -123,12 +123,12 @@ pid=$!
 # waiting for it to join as well could find it already gone on a loaded machine.
 victim=""
 for _ in $(seq 1 600); do
-  victim="$(pgrep -f "worker-id tiny-local-0" || true)"
+  victim="$(pgrep -f "worker-id tiny-local-0" | head -n 1 || true)"
   [ -n "$victim" ] && break
   sleep 0.02
 done
 [ -n "$victim" ] || fail "no local worker to kill"
-kill -9 $victim
+kill -9 "$victim"
 wait "$pid" || { cat "$work/c.log"; fail "training did not survive a worker's death"; }
 cat "$work/c.log"
 grep -q 'local worker tiny-local-0 exited (signal 9); starting a replacement' "$work/c.log" ||
