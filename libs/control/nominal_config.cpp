@@ -82,6 +82,16 @@ std::string describe_nominal(const NominalParams& n) {
   return out;
 }
 
+std::string observed_nominal(const std::string& description) {
+  std::string out;
+  std::istringstream in(description);
+  for (std::string l; std::getline(in, l);) {
+    if (l.starts_with("idm_mode=") || l.starts_with("merge_watch_m=")) continue;
+    out += l + "\n";
+  }
+  return out;
+}
+
 std::string nominal_differences(const std::string& trained, const std::string& here) {
   const auto a = parse(trained);
   const auto b = parse(here);

@@ -57,15 +57,21 @@ Actor::Actor(PolicyKind kind, learn::GaussianPolicy policy, learn::ObservationNo
 Actor Actor::from_bundle(const learn::PolicyBundle& bundle, control::NominalParams params) {
   // What the policy learned is tied to the nominal controller it was trained on: MRTL adds to
   // its acceleration, and both kinds observe it.
+  const PolicyKind kind = parse_policy_kind(bundle.kind);
   if (!bundle.nominal.empty()) {
-    const std::string differs =
-        control::nominal_differences(bundle.nominal, control::describe_nominal(params));
+    std::string trained = bundle.nominal;
+    std::string here = control::describe_nominal(params);
+    if (kind == PolicyKind::mtl) {  // who drives in IDM mode is no concern of a policy from scratch
+      trained = control::observed_nominal(trained);
+      here = control::observed_nominal(here);
+    }
+    const std::string differs = control::nominal_differences(trained, here);
     if (!differs.empty()) {
       throw std::invalid_argument("the policy was trained on another nominal controller (" +
                                   differs + ")");
     }
   }
-  return Actor(parse_policy_kind(bundle.kind), bundle.actor, bundle.normalizer, params);
+  return Actor(kind, bundle.actor, bundle.normalizer, params);
 }
 
 void Actor::normalize(const Eigen::VectorXf& raw, Eigen::VectorXf& out) const {

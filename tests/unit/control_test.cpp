@@ -302,6 +302,9 @@ TEST(Nominal, CommandsItsIdmModeOnlyWhileMovingWhenAsked) {
   EXPECT_EQ(control::nominal_differences(control::describe_nominal({}),
                                          control::describe_nominal(commanded)),
             "idm_mode: (none), here commanded_while_moving; merge_watch_m: (none), here 30");
+  // What the observation depends on is the same under either mode.
+  EXPECT_EQ(control::observed_nominal(control::describe_nominal(commanded)),
+            control::describe_nominal({}));
 }
 
 TEST(Nominal, NeverClosesInFasterThanIdm) {

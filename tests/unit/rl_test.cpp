@@ -203,6 +203,14 @@ TEST(Actor, RefusesAPolicyTrainedOnAnotherNominalController) {
   EXPECT_EQ(control::nominal_differences(bundle.nominal, control::describe_nominal(trained)), "");
   EXPECT_EQ(control::nominal_differences("idm.tau_s=1\n", "idm.tau_s=1\nstep_s=0.5\n"),
             "step_s: (none), here 0.5");
+  // Who drives in IDM mode matters to a residual, which acts wherever the nominal commands, and
+  // not to a policy from scratch, which observes and does the same either way.
+  control::NominalParams commanding = trained;
+  commanding.commands_moving_idm = true;
+  EXPECT_THROW(rl::Actor::from_bundle(bundle, commanding), std::invalid_argument);
+  bundle.kind = "mtl";
+  EXPECT_NO_THROW(rl::Actor::from_bundle(bundle, commanding));
+  EXPECT_THROW(rl::Actor::from_bundle(bundle, here), std::invalid_argument);
 }
 
 TEST(Actor, RefusesANetworkOfTheWrongShape) {
