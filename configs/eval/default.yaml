@@ -24,7 +24,7 @@ nominal:             # the GLOSA-style nominal controller (Algorithm 1 of the pa
                           # commanded_while_moving, the idm below (Algorithm 1's v_IDM) while the
                           # AV moves at min_speed_m_s or more with no vehicle ahead on a
                           # neighbouring lane within merge_watch_m, so that MRTL's residual acts
-                          # there too (docs/findings.md, Where the CO2 goes)
+                          # there too (docs/findings.md, Who drives in IDM mode)
   merge_watch_m: 50       # such a vehicle may have to merge in front: SUMO's driver model makes room
   idm:               # the AVs' car following while they keep speed or glide, and in IDM mode as
                      # idm_mode says: the humans' parameters but a 0.6 s time headway, a
