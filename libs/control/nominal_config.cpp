@@ -3,8 +3,17 @@
 #include <charconv>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 namespace eco::control {
+namespace {
+
+// How the nominal controller drives in IDM mode: config keys that describe_nominal writes and
+// observed_nominal strips, as an MTL policy neither observes nor depends on them.
+constexpr std::string_view kIdmModeKey = "idm_mode";
+constexpr std::string_view kMergeWatchKey = "merge_watch_m";
+
+}  // namespace
 
 NominalParams read_nominal_params(const config::Section& nominal, double step_s) {
   NominalParams n;
@@ -16,9 +25,9 @@ NominalParams read_nominal_params(const config::Section& nominal, double step_s)
       nominal.number_or("min_arrival_speed_m_s", {0, 30}, n.min_arrival_speed_m_s);
   n.reachable_green =
       nominal.choice_or("target_green", {"next", "reachable"}, "next") == "reachable";
-  n.commands_moving_idm = nominal.choice_or("idm_mode", {"driver_model", "commanded_while_moving"},
+  n.commands_moving_idm = nominal.choice_or(kIdmModeKey, {"driver_model", "commanded_while_moving"},
                                             "driver_model") == "commanded_while_moving";
-  n.merge_watch_m = nominal.number_or("merge_watch_m", {0, 1000}, n.merge_watch_m);
+  n.merge_watch_m = nominal.number_or(kMergeWatchKey, {0, 1000}, n.merge_watch_m);
   const config::Section idm = nominal.section_or_empty("idm");
   n.idm.max_accel_m_s2 = idm.number_or("accel_m_s2", {0.1, 10}, n.idm.max_accel_m_s2);
   n.idm.comfort_decel_m_s2 = idm.number_or("decel_m_s2", {0.1, 15}, n.idm.comfort_decel_m_s2);
@@ -36,7 +45,7 @@ NominalParams read_nominal_params(const config::Section& nominal, double step_s)
 namespace eco::control {
 namespace {
 
-void line(std::string& out, const char* key, double value) {
+void line(std::string& out, std::string_view key, double value) {
   char text[40];
   // The shortest text that reads back as exactly this double: 0.6, not 0.59999999999999998.
   const auto end = std::to_chars(text, text + sizeof text, value).ptr;
@@ -66,8 +75,8 @@ std::string describe_nominal(const NominalParams& n) {
   // Written only when it is not the default, so that policies trained before the key existed
   // still match the nominal controller they were trained on.
   if (n.commands_moving_idm) {
-    out += "idm_mode=commanded_while_moving\n";
-    line(out, "merge_watch_m", n.merge_watch_m);
+    out += std::string(kIdmModeKey) + "=commanded_while_moving\n";
+    line(out, kMergeWatchKey, n.merge_watch_m);
   }
   line(out, "idm.accel_m_s2", n.idm.max_accel_m_s2);
   line(out, "idm.decel_m_s2", n.idm.comfort_decel_m_s2);
@@ -86,7 +95,8 @@ std::string observed_nominal(const std::string& description) {
   std::string out;
   std::istringstream in(description);
   for (std::string l; std::getline(in, l);) {
-    if (l.starts_with("idm_mode=") || l.starts_with("merge_watch_m=")) continue;
+    const std::string_view key = std::string_view(l).substr(0, l.find('='));
+    if (key == kIdmModeKey || key == kMergeWatchKey) continue;
     out += l + "\n";
   }
   return out;
