@@ -8,8 +8,15 @@ POLICY (NAME.eco). Per candidate: the mean over scenarios of the change in CO2 p
 speed and throughput against IDM on the same scenario (scenarios where either counted no vehicle
 left out), with the standard error of the CO2 mean; and its CO2 change minus the winner's,
 paired scenario by scenario, with that difference's standard error, which says whether the
-winner is ahead by more than the scenarios' noise. The lowest mean CO2 change wins. Writes
-RUN_DIR/selection.csv and copies the winner to RUN_DIR/selected.eco.
+winner is ahead by more than the scenarios' noise.
+
+The winner is the candidate with the lowest mean CO2 change among those that keep IDM's flow:
+mean speed and throughput changes not below zero, as the trained policies must show on the test
+split. CO2 per vehicle counts the vehicles that finished, so a policy that holds traffic back has
+its few, clean finishers counted and looks cleaner for it; ranked by CO2 alone such a policy wins.
+Where no candidate keeps IDM's flow, the one with the highest throughput wins (the least traffic
+held back), and the log says so. Writes RUN_DIR/selection.csv and copies the winner to
+RUN_DIR/selected.eco.
 """
 import csv
 import math
@@ -52,6 +59,18 @@ def standard_error(values):
     return statistics.stdev(values) / math.sqrt(len(values)) if len(values) > 1 else math.nan
 
 
+def keeps_idm_flow(candidate):
+    return candidate["speed"] >= 0 and candidate["throughput"] >= 0
+
+
+def choose(candidates):
+    """The winner (module docstring), and whether it keeps IDM's flow."""
+    keeping = [c for c in candidates if keeps_idm_flow(c)]
+    if keeping:
+        return min(keeping, key=lambda c: c["co2_mean"]), True
+    return max(candidates, key=lambda c: c["throughput"]), False
+
+
 def main(argv):
     if len(argv) < 3:
         fail("usage: score_candidates.py WORK_DIR RUN_DIR POLICY...")
@@ -82,10 +101,14 @@ def main(argv):
             "speed": statistics.fmean(change["mean_speed_m_s"].values()),
             "throughput": statistics.fmean(change["throughput_veh"].values()),
         })
-    best = min(candidates, key=lambda c: c["co2_mean"])
+    best, kept_flow = choose(candidates)
+    if not kept_flow:
+        print("select_policy: no candidate keeps IDM's mean speed and throughput; the one with the "
+              "highest throughput wins", file=sys.stderr)
     with open(os.path.join(run_dir, "selection.csv"), "w") as f:
         f.write("candidate,scenarios,co2_change_pct,co2_change_se_pct,speed_change_pct,"
-                "throughput_change_pct,co2_minus_selected_pct,co2_minus_selected_se_pct,selected\n")
+                "throughput_change_pct,co2_minus_selected_pct,co2_minus_selected_se_pct,"
+                "keeps_idm_flow,selected\n")
         for c in candidates:
             both = [k for k in c["co2"] if k in best["co2"]]
             gap = [c["co2"][k] - best["co2"][k] for k in both]
@@ -93,7 +116,7 @@ def main(argv):
             gap_se = standard_error(gap) if gap else math.nan
             f.write(f"{c['name']},{len(c['co2'])},{c['co2_mean']:.4f},{c['co2_se']:.4f},"
                     f"{c['speed']:.4f},{c['throughput']:.4f},{gap_mean:.4f},{gap_se:.4f},"
-                    f"{int(c is best)}\n")
+                    f"{int(keeps_idm_flow(c))},{int(c is best)}\n")
             print(f"select_policy: {c['name']:12s} CO2 {c['co2_mean']:+.2f} ± {c['co2_se']:.2f} %  "
                   f"speed {c['speed']:+.2f} %  throughput {c['throughput']:+.2f} % vs IDM;  "
                   f"CO2 {gap_mean:+.2f} ± {gap_se:.2f} points vs {best['name']}", file=sys.stderr)

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Chooses the policy a training run ships, among its snapshots (`snapshot_every` of the training
 # config) and its final policy: each is evaluated on every third approach of the catalog's
-# training split at the run's penetration, beside IDM on the same scenarios, and the one with the
-# lowest mean per-scenario change in CO2 per vehicle wins (deploy/score_candidates.py, which also
-# gives each its standard error and its paired gap to the winner). Only training approaches are
-# used, so the test split stays unseen. Writes RUN_DIR/selection.csv (one row per candidate) and
-# copies the winner to RUN_DIR/selected.eco.
+# training split at the run's penetration, beside IDM on the same scenarios; among those whose
+# mean speed and throughput are not below IDM's, the one with the lowest mean per-scenario change
+# in CO2 per vehicle wins, and where none keeps IDM's flow, the one with the highest throughput
+# (deploy/score_candidates.py, which also gives each its standard error and its paired gap to the
+# winner). Only training approaches are used, so the test split stays unseen. Writes
+# RUN_DIR/selection.csv (one row per candidate) and copies the winner to RUN_DIR/selected.eco.
 #
 #   deploy/select_policy.sh BUILD_DIR RUN_DIR CATALOG METHOD PENETRATION [EVAL_CONFIG]
 #
@@ -13,7 +14,7 @@
 # config (default configs/eval/default.yaml: 1000 s episodes). ECO_JOBS: eco-eval workers.
 set -euo pipefail
 
-[ $# -ge 5 ] || { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+[ $# -ge 5 ] || { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 build="$(cd "$1" && pwd)"
 run_dir="$2"
 catalog="$3"

@@ -63,8 +63,13 @@ cat "$work/select.log"
   { cat "$work/a/selection.csv"; fail "expected one row per snapshot"; }
 [ "$(grep -c ',1$' "$work/a/selection.csv")" -eq 1 ] || fail "not exactly one candidate selected"
 chosen="$(grep ',1$' "$work/a/selection.csv" | cut -d, -f1)"
-lowest="$(tail -n +2 "$work/a/selection.csv" | sort -t, -k3,3g | head -1 | cut -d, -f1)"
-[ "$chosen" = "$lowest" ] || { cat "$work/a/selection.csv"; fail "$chosen selected, $lowest emits least"; }
+# The lowest CO2 among those that keep IDM's flow (column 9), else the highest throughput.
+if grep -q ',1,[01]$' "$work/a/selection.csv"; then
+  expected="$(grep ',1,[01]$' "$work/a/selection.csv" | sort -t, -k3,3g | head -1 | cut -d, -f1)"
+else
+  expected="$(tail -n +2 "$work/a/selection.csv" | sort -t, -k6,6gr | head -1 | cut -d, -f1)"
+fi
+[ "$chosen" = "$expected" ] || { cat "$work/a/selection.csv"; fail "$chosen selected, not $expected"; }
 cmp "$work/a/selected.eco" "$work/a/snapshots/$chosen.eco" || fail "selected.eco is not $chosen"
 if "$src/deploy/select_policy.sh" "$build" "$work/a" "$work/suite/catalog.csv" mrtl 0.5 "$short" \
   2> "$work/select-bad.log"; then
