@@ -13,6 +13,23 @@ namespace {
 constexpr std::string_view kIdmModeKey = "idm_mode";
 constexpr std::string_view kMergeWatchKey = "merge_watch_m";
 
+void line(std::string& out, std::string_view key, double value) {
+  char text[40];
+  // The shortest text that reads back as exactly this double: 0.6, not 0.59999999999999998.
+  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+  out += std::string(key) + "=" + std::string(text, end) + "\n";
+}
+
+std::map<std::string, std::string> parse(const std::string& description) {
+  std::map<std::string, std::string> values;
+  std::istringstream in(description);
+  for (std::string l; std::getline(in, l);) {
+    const auto eq = l.find('=');
+    if (eq != std::string::npos) values[l.substr(0, eq)] = l.substr(eq + 1);
+  }
+  return values;
+}
+
 }  // namespace
 
 NominalParams read_nominal_params(const config::Section& nominal, double step_s) {
@@ -39,30 +56,6 @@ NominalParams read_nominal_params(const config::Section& nominal, double step_s)
   nominal.reject_unknown_keys();
   return n;
 }
-
-}  // namespace eco::control
-
-namespace eco::control {
-namespace {
-
-void line(std::string& out, std::string_view key, double value) {
-  char text[40];
-  // The shortest text that reads back as exactly this double: 0.6, not 0.59999999999999998.
-  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-  out += std::string(key) + "=" + std::string(text, end) + "\n";
-}
-
-std::map<std::string, std::string> parse(const std::string& description) {
-  std::map<std::string, std::string> values;
-  std::istringstream in(description);
-  for (std::string l; std::getline(in, l);) {
-    const auto eq = l.find('=');
-    if (eq != std::string::npos) values[l.substr(0, eq)] = l.substr(eq + 1);
-  }
-  return values;
-}
-
-}  // namespace
 
 std::string describe_nominal(const NominalParams& n) {
   std::string out;
