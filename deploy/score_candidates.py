@@ -64,11 +64,11 @@ def keeps_idm_flow(candidate):
 
 
 def choose(candidates):
-    """The winner (module docstring), and whether it keeps IDM's flow."""
+    """The winner (module docstring)."""
     keeping = [c for c in candidates if keeps_idm_flow(c)]
     if keeping:
-        return min(keeping, key=lambda c: c["co2_mean"]), True
-    return max(candidates, key=lambda c: c["throughput"]), False
+        return min(keeping, key=lambda c: c["co2_mean"])
+    return max(candidates, key=lambda c: c["throughput"])
 
 
 def main(argv):
@@ -101,8 +101,8 @@ def main(argv):
             "speed": statistics.fmean(change["mean_speed_m_s"].values()),
             "throughput": statistics.fmean(change["throughput_veh"].values()),
         })
-    best, kept_flow = choose(candidates)
-    if not kept_flow:
+    best = choose(candidates)
+    if not keeps_idm_flow(best):
         print("select_policy: no candidate keeps IDM's mean speed and throughput; the one with the "
               "highest throughput wins", file=sys.stderr)
     with open(os.path.join(run_dir, "selection.csv"), "w") as f:
